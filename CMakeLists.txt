@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.25)
+project(rotorsim VERSION 0.1.0 LANGUAGES C CXX)
+
+# rotorsim: rotorcraft flight-dynamics models as FMI 2.0 co-simulation FMUs, and a master.
+# Architecture: ../shared/DESIGN.md (physics in src/, FMI export in fmu/, importer in master/).
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ROTORSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ROTORSIM_BUILD_TESTS "Build the test suite" ON)
+option(ROTORSIM_BUILD_BENCH "Build the benchmarks" ON)
+
+add_compile_options(-Wall -Wextra)
+if(ROTORSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---- dependencies (Debian packages; see README) ------------------------------------------
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(LibXml2 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(fmt REQUIRED)
+find_package(Threads REQUIRED)
+
+# SUNDIALS: the FMUs link the static archives (an FMU must run where SUNDIALS is not installed);
+# Debian builds them position-independent, so they link into a shared object.
+find_library(SUNDIALS_CVODE_A NAMES libsundials_cvode.a REQUIRED)
+find_library(SUNDIALS_NVECSERIAL_A NAMES libsundials_nvecserial.a REQUIRED)
+find_library(SUNDIALS_SUNMATDENSE_A NAMES libsundials_sunmatrixdense.a REQUIRED)
+find_library(SUNDIALS_SUNLSDENSE_A NAMES libsundials_sunlinsoldense.a REQUIRED)
+find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h REQUIRED)
+add_library(rotorsim_sundials INTERFACE)
+target_include_directories(rotorsim_sundials SYSTEM INTERFACE ${SUNDIALS_INCLUDE_DIR})
+target_link_libraries(rotorsim_sundials INTERFACE
+  ${SUNDIALS_CVODE_A} ${SUNDIALS_SUNLSDENSE_A} ${SUNDIALS_SUNMATDENSE_A} ${SUNDIALS_NVECSERIAL_A} m)
+
+find_program(XMLLINT xmllint REQUIRED)
+
+# Standard schemas shipped with the project (unchanged, BSD-2): used by tests and the master.
+set(ROTORSIM_FMI2_XSD ${CMAKE_SOURCE_DIR}/master/schemas/fmi2/fmi2ModelDescription.xsd)
+set(ROTORSIM_SSD_XSD ${CMAKE_SOURCE_DIR}/master/schemas/ssp1/SystemStructureDescription.xsd)
+set(ROTORSIM_SSV_XSD ${CMAKE_SOURCE_DIR}/master/schemas/ssp1/SystemStructureParameterValues.xsd)
+
+set(ROTORSIM_FMU_DIR ${CMAKE_BINARY_DIR}/fmus)
+file(MAKE_DIRECTORY ${ROTORSIM_FMU_DIR})
+
+include(packaging/rotorsim_fmu.cmake)
+
+add_subdirectory(src)
+add_subdirectory(fmu)
+add_subdirectory(master)
+
+if(ROTORSIM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,1 @@
+# placeholder; the master is being written

@@ -1,0 +1,79 @@
+# rotorsim_add_fmu(NAME <Name> SOURCES <binding sources...>
+#                  [RESOURCES <files...>] [DOCUMENTATION <files...>])
+#
+# Builds the FMU <Name> (modelIdentifier = <Name>) from one binding and the generic export layer,
+# and assembles build/fmus/<Name>.fmu:
+#   modelDescription.xml           <- modelDescription/<Name>.xml
+#   binaries/linux64/<Name>.so     <- the binding + export layer, dependencies linked statically
+#   resources/...                  <- RESOURCES
+#   documentation/...              <- DOCUMENTATION (index.html first)
+# Before zipping, the build validates the XML against the FMI 2.0 schema and checks the binding's
+# variable table against it (packaging/mdcheck.cpp), so binary and XML cannot drift.
+
+set(ROTORSIM_PACKAGING_DIR ${CMAKE_CURRENT_LIST_DIR})
+
+function(rotorsim_add_fmu)
+  cmake_parse_arguments(FMU "" "NAME" "SOURCES;RESOURCES;DOCUMENTATION" ${ARGN})
+  if(NOT FMU_NAME OR NOT FMU_SOURCES)
+    message(FATAL_ERROR "rotorsim_add_fmu: NAME and SOURCES are required")
+  endif()
+  set(name ${FMU_NAME})
+  set(xml ${CMAKE_SOURCE_DIR}/modelDescription/${name}.xml)
+  if(NOT EXISTS ${xml})
+    message(FATAL_ERROR "rotorsim_add_fmu(${name}): ${xml} does not exist")
+  endif()
+
+  # The binding, compiled once, linked into the .so and into its checker.
+  add_library(${name}_binding OBJECT ${FMU_SOURCES})
+  target_link_libraries(${name}_binding PUBLIC rotorsim_fmu_export)
+  set_target_properties(${name}_binding PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+  # The shared library an importer dlopens: only fmi2* symbols exported (visibility + version
+  # script), libstdc++/libgcc and SUNDIALS linked statically, nothing left undefined.
+  add_library(${name} MODULE $<TARGET_OBJECTS:${name}_binding> $<TARGET_OBJECTS:rotorsim_fmi2_entry>)
+  target_link_libraries(${name} PRIVATE rotorsim_fmu_export)
+  set_target_properties(${name} PROPERTIES
+    PREFIX "" OUTPUT_NAME ${name} SUFFIX ".so"
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fmu_binaries)
+  target_link_options(${name} PRIVATE
+    -static-libstdc++ -static-libgcc
+    -Wl,--exclude-libs,ALL -Wl,-Bsymbolic -Wl,--no-undefined
+    -Wl,--version-script=${ROTORSIM_PACKAGING_DIR}/fmi2_exports.map)
+  set_property(TARGET ${name} APPEND PROPERTY LINK_DEPENDS ${ROTORSIM_PACKAGING_DIR}/fmi2_exports.map)
+
+  # Binding versus modelDescription.xml, and the XML against the standard's schema.
+  add_executable(${name}_mdcheck ${ROTORSIM_PACKAGING_DIR}/mdcheck.cpp $<TARGET_OBJECTS:${name}_binding>)
+  target_link_libraries(${name}_mdcheck PRIVATE rotorsim_fmu_export rotorsim_modeldesc)
+  set(stamp ${CMAKE_BINARY_DIR}/fmu_staging/${name}.checked)
+  add_custom_command(OUTPUT ${stamp}
+    COMMAND ${XMLLINT} --noout --nonet --schema ${ROTORSIM_FMI2_XSD} ${xml}
+    COMMAND $<TARGET_FILE:${name}_mdcheck> ${xml}
+    COMMAND ${CMAKE_COMMAND} -E touch ${stamp}
+    DEPENDS ${xml} ${name}_mdcheck
+    COMMENT "Checking modelDescription/${name}.xml against the FMI 2.0 schema and the binding"
+    VERBATIM)
+
+  # Stage and zip.
+  set(stage ${CMAKE_BINARY_DIR}/fmu_staging/${name})
+  set(fmu ${ROTORSIM_FMU_DIR}/${name}.fmu)
+  set(copy_cmds)
+  foreach(f ${FMU_RESOURCES})
+    list(APPEND copy_cmds COMMAND ${CMAKE_COMMAND} -E copy ${f} ${stage}/resources/)
+  endforeach()
+  foreach(f ${FMU_DOCUMENTATION})
+    list(APPEND copy_cmds COMMAND ${CMAKE_COMMAND} -E copy ${f} ${stage}/documentation/)
+  endforeach()
+  add_custom_command(OUTPUT ${fmu}
+    COMMAND ${CMAKE_COMMAND} -E rm -rf ${stage}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${stage}/binaries/linux64 ${stage}/resources ${stage}/documentation
+    COMMAND ${CMAKE_COMMAND} -E copy ${xml} ${stage}/modelDescription.xml
+    COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:${name}> ${stage}/binaries/linux64/${name}.so
+    ${copy_cmds}
+    COMMAND ${CMAKE_COMMAND} -E rm -f ${fmu}
+    COMMAND ${CMAKE_COMMAND} -E chdir ${stage} ${CMAKE_COMMAND} -E tar cf ${fmu} --format=zip
+            modelDescription.xml binaries resources documentation
+    DEPENDS ${stamp} ${name} ${xml} ${FMU_RESOURCES} ${FMU_DOCUMENTATION}
+    COMMENT "Packaging ${name}.fmu"
+    VERBATIM)
+  add_custom_target(${name}_fmu ALL DEPENDS ${fmu})
+endfunction()

@@ -1,0 +1,13 @@
+# Unit tests of librotorsim, one executable per src module folder (tests/unit/<module>/*.cpp).
+file(GLOB ROTORSIM_UNIT_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${ROTORSIM_UNIT_DIRS})
+  if(IS_DIRECTORY ${dir})
+    get_filename_component(module ${dir} NAME)
+    file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+    if(sources)
+      add_executable(unit_${module} ${sources})
+      target_link_libraries(unit_${module} PRIVATE rotorsim GTest::gtest_main)
+      gtest_discover_tests(unit_${module} TEST_PREFIX "unit.${module}." DISCOVERY_TIMEOUT 60)
+    endif()
+  endif()
+endforeach()
