@@ -28,6 +28,7 @@ struct ScalarVariable {
     std::string unit;          // Real only; "" when absent
     std::string display_unit;  // Real only
     std::string declared_type;
+    std::optional<std::size_t> derivative;  // 1-based index of the state this is the derivative of
     int line = 0;  // source line of the <ScalarVariable>, for messages
 };
 
@@ -60,12 +61,18 @@ struct ModelDescription {
     std::vector<ScalarVariable> variables;     // in document order (index = position + 1)
     std::vector<OutputDependency> outputs;     // ModelStructure/Outputs
     std::vector<std::size_t> initial_unknowns; // ModelStructure/InitialUnknowns indices
+    std::vector<std::size_t> derivatives;      // ModelStructure/Derivatives indices
 
     const ScalarVariable* find(const std::string& name) const;
+    // 1-based index of `v` (which must point into `variables`).
+    std::size_t index_of(const ScalarVariable* v) const { return static_cast<std::size_t>(v - variables.data()) + 1; }
 };
 
 // Parse and check `xml_path`. Throws InputError naming the file and the offending element.
 // With `xsd_path` non-empty, the document is first validated against that schema.
-ModelDescription parse_model_description(const std::string& xml_path, const std::string& xsd_path = {});
+// `display_name` names the file in messages (default: `xml_path`); the master passes
+// "<name>.fmu: modelDescription.xml" so messages do not show the temporary extraction folder.
+ModelDescription parse_model_description(const std::string& xml_path, const std::string& xsd_path = {},
+                                         const std::string& display_name = {});
 
 }  // namespace rotorsim::master

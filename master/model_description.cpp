@@ -1,0 +1,405 @@
+#include "master/model_description.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <libxml/tree.h>
+
+#include "master/lexical.hpp"
+#include "master/xml_document.hpp"
+
+// The checks below are the FMI 2.0 rules the XSD cannot express (fmi2-cs-facts.md section 9):
+// causality/variability/initial combinations, start-value presence, unique names, and that
+// ModelStructure lists exactly what the variables imply. Importers disagree on how strict to be;
+// we are strict because a master that accepts an inconsistent FMU produces silently wrong runs.
+
+namespace rotorsim::master {
+namespace {
+
+std::string str(const xmlChar* s) { return s ? reinterpret_cast<const char*>(s) : ""; }
+
+struct Ctx {
+    std::string file;  // display name
+    [[noreturn]] void fail(const xmlNode* node, const std::string& element, const std::string& what) const {
+        std::string where = node ? " (" + xml_where(node) + ")" : "";
+        throw InputError(file + ": " + element + where + ": " + what);
+    }
+};
+
+std::vector<const xmlNode*> children(const xmlNode* parent, const char* name = nullptr) {
+    std::vector<const xmlNode*> out;
+    for (const xmlNode* c = parent ? parent->children : nullptr; c; c = c->next) {
+        if (c->type != XML_ELEMENT_NODE) continue;
+        if (name && str(c->name) != name) continue;
+        out.push_back(c);
+    }
+    return out;
+}
+
+const xmlNode* child(const xmlNode* parent, const char* name) {
+    auto v = children(parent, name);
+    return v.empty() ? nullptr : v.front();
+}
+
+bool bool_attr(const Ctx& ctx, const xmlNode* n, const char* name, const std::string& element) {
+    std::string v;
+    if (!xml_attr(n, name, v)) return false;
+    auto b = parse_xs_boolean(v);
+    if (!b) ctx.fail(n, element, std::string("attribute ") + name + "=\"" + v + "\" is not a boolean");
+    return *b;
+}
+
+std::optional<double> double_attr(const Ctx& ctx, const xmlNode* n, const char* name, const std::string& element) {
+    std::string v;
+    if (!xml_attr(n, name, v)) return std::nullopt;
+    auto d = parse_xs_double(v);
+    if (!d) ctx.fail(n, element, std::string("attribute ") + name + "=\"" + v + "\" is not a number");
+    return d;
+}
+
+std::size_t index_attr(const Ctx& ctx, const xmlNode* n, std::size_t nvars, const std::string& element) {
+    std::string v;
+    if (!xml_attr(n, "index", v)) ctx.fail(n, element, "missing attribute index");
+    auto i = parse_xs_unsigned(v);
+    if (!i || *i < 1 || *i > nvars)
+        ctx.fail(n, element, "index=\"" + v + "\" is not a ScalarVariable index (1.." + std::to_string(nvars) + ")");
+    return *i;
+}
+
+struct SimpleType {
+    std::string type;  // Real, Integer, ...
+    std::string unit;
+};
+
+void check_start_lexical(const Ctx& ctx, const xmlNode* n, const ScalarVariable& v, const std::string& element) {
+    if (!v.start) return;
+    const std::string& s = *v.start;
+    bool ok = true;
+    if (v.type == "Real") ok = parse_xs_double(s).has_value();
+    else if (v.type == "Integer" || v.type == "Enumeration") ok = parse_xs_int(s).has_value();
+    else if (v.type == "Boolean") ok = parse_xs_boolean(s).has_value();
+    if (!ok) ctx.fail(n, element, "start=\"" + s + "\" is not a valid " + v.type + " value");
+}
+
+// Causality x variability -> which initial column (A..E) applies, or 0 for illegal.
+char combination(const std::string& causality, const std::string& variability) {
+    if (variability == "constant") return (causality == "output" || causality == "local") ? 'A' : 0;
+    if (variability == "fixed" || variability == "tunable") {
+        if (causality == "parameter") return 'A';
+        if (causality == "calculatedParameter" || causality == "local") return 'B';
+        return 0;
+    }
+    if (variability == "discrete" || variability == "continuous") {
+        if (causality == "input") return 'D';
+        if (causality == "output" || causality == "local") return 'C';
+        if (causality == "independent") return variability == "continuous" ? 'E' : 0;
+        return 0;
+    }
+    return 0;
+}
+
+void check_variable_rules(const Ctx& ctx, const xmlNode* n, ScalarVariable& v, const std::string& element,
+                          bool has_initial) {
+    static const std::set<std::string> causalities{"parameter", "calculatedParameter", "input", "output", "local",
+                                                   "independent"};
+    static const std::set<std::string> variabilities{"constant", "fixed", "tunable", "discrete", "continuous"};
+    if (!causalities.count(v.causality)) ctx.fail(n, element, "unknown causality \"" + v.causality + "\"");
+    if (!variabilities.count(v.variability)) ctx.fail(n, element, "unknown variability \"" + v.variability + "\"");
+    if (v.type != "Real" && v.variability == "continuous")
+        ctx.fail(n, element, v.type + " variable cannot have variability \"continuous\" (the default); only Real can");
+    char col = combination(v.causality, v.variability);
+    if (!col)
+        ctx.fail(n, element,
+                 "causality \"" + v.causality + "\" with variability \"" + v.variability + "\" is not allowed");
+    if (has_initial) {
+        static const std::set<std::string> initials{"exact", "approx", "calculated"};
+        if (!initials.count(v.initial)) ctx.fail(n, element, "unknown initial \"" + v.initial + "\"");
+    }
+    switch (col) {
+    case 'A':
+        if (!has_initial) v.initial = "exact";
+        else if (v.initial != "exact")
+            ctx.fail(n, element, "initial=\"" + v.initial + "\" not allowed with causality \"" + v.causality +
+                                     "\" and variability \"" + v.variability + "\" (only exact)");
+        break;
+    case 'B':
+        if (!has_initial) v.initial = "calculated";
+        else if (v.initial == "exact")
+            ctx.fail(n, element, "initial=\"exact\" not allowed with causality \"" + v.causality +
+                                     "\" and variability \"" + v.variability + "\" (approx or calculated)");
+        break;
+    case 'C':
+        if (!has_initial) v.initial = "calculated";
+        break;
+    default:  // D, E: inputs and the independent variable have no initial
+        if (has_initial)
+            ctx.fail(n, element, "initial not allowed with causality \"" + v.causality + "\"");
+        v.initial.clear();
+        break;
+    }
+    if (v.causality == "input" && !v.start) ctx.fail(n, element, "input requires a start value");
+    if ((v.initial == "exact" || v.initial == "approx") && !v.start)
+        ctx.fail(n, element, "initial=\"" + v.initial + "\" requires a start value");
+    if (v.initial == "calculated" && v.start)
+        ctx.fail(n, element, "start value not allowed with initial=\"calculated\"");
+    if (v.causality == "independent") {
+        if (v.type != "Real") ctx.fail(n, element, "the independent variable must be Real");
+        if (v.start) ctx.fail(n, element, "the independent variable must not have a start value");
+    }
+}
+
+std::vector<std::size_t> parse_index_list(const Ctx& ctx, const xmlNode* n, const std::string& text,
+                                          std::size_t nvars, const std::string& element, const char* attr) {
+    std::vector<std::size_t> out;
+    std::istringstream is(text);
+    std::string tok;
+    while (is >> tok) {
+        auto i = parse_xs_unsigned(tok);
+        if (!i || *i < 1 || *i > nvars)
+            ctx.fail(n, element, std::string(attr) + " item \"" + tok + "\" is not a ScalarVariable index");
+        if (!out.empty() && *i <= out.back())
+            ctx.fail(n, element, std::string(attr) + " must be strictly ascending");
+        out.push_back(*i);
+    }
+    return out;
+}
+
+}  // namespace
+
+const ScalarVariable* ModelDescription::find(const std::string& name) const {
+    for (const auto& v : variables)
+        if (v.name == name) return &v;
+    return nullptr;
+}
+
+ModelDescription parse_model_description(const std::string& xml_path, const std::string& xsd_path,
+                                         const std::string& display_name) {
+    Ctx ctx{display_name.empty() ? xml_path : display_name};
+    XmlDocPtr doc = load_xml(xml_path, ctx.file);
+    if (!xsd_path.empty()) validate_xml(doc.get(), xsd_path, ctx.file);
+    const xmlNode* root = xmlDocGetRootElement(doc.get());
+    // FMI 2.0 modelDescription has no namespace; a namespaced root is some other kind of file.
+    if (!xml_is(root, "fmiModelDescription"))
+        ctx.fail(root, "<" + str(root->name) + ">", "root element must be <fmiModelDescription> (no namespace)");
+
+    ModelDescription md;
+    md.fmi_version = xml_attr_or(root, "fmiVersion", "");
+    if (md.fmi_version != "2.0")
+        ctx.fail(root, "fmiModelDescription",
+                 "fmiVersion=\"" + md.fmi_version + "\" is not supported (must be exactly \"2.0\")");
+    if (!xml_attr(root, "modelName", md.model_name)) ctx.fail(root, "fmiModelDescription", "missing modelName");
+    if (!xml_attr(root, "guid", md.guid) || md.guid.empty())
+        ctx.fail(root, "fmiModelDescription", "missing guid");
+
+    if (const xmlNode* cs = child(root, "CoSimulation")) {
+        CoSimulationCapabilities c;
+        if (!xml_attr(cs, "modelIdentifier", c.model_identifier) || c.model_identifier.empty())
+            ctx.fail(cs, "CoSimulation", "missing modelIdentifier");
+        // modelIdentifier becomes a file name: refuse anything that could escape binaries/linux64.
+        for (char ch : c.model_identifier)
+            if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'))
+                ctx.fail(cs, "CoSimulation",
+                         "modelIdentifier=\"" + c.model_identifier + "\" is not a C identifier");
+        c.can_handle_variable_step = bool_attr(ctx, cs, "canHandleVariableCommunicationStepSize", "CoSimulation");
+        c.can_get_and_set_state = bool_attr(ctx, cs, "canGetAndSetFMUstate", "CoSimulation");
+        c.can_serialize_state = bool_attr(ctx, cs, "canSerializeFMUstate", "CoSimulation");
+        c.needs_execution_tool = bool_attr(ctx, cs, "needsExecutionTool", "CoSimulation");
+        c.can_be_instantiated_only_once = bool_attr(ctx, cs, "canBeInstantiatedOnlyOncePerProcess", "CoSimulation");
+        md.co_simulation = c;
+    }
+    md.has_model_exchange = child(root, "ModelExchange") != nullptr;
+    if (!md.co_simulation && !md.has_model_exchange)
+        ctx.fail(root, "fmiModelDescription", "neither <CoSimulation> nor <ModelExchange> present");
+
+    std::set<std::string> units;
+    if (const xmlNode* ud = child(root, "UnitDefinitions"))
+        for (const xmlNode* u : children(ud, "Unit")) units.insert(xml_attr_or(u, "name", ""));
+
+    std::map<std::string, SimpleType> types;
+    if (const xmlNode* td = child(root, "TypeDefinitions")) {
+        for (const xmlNode* st : children(td, "SimpleType")) {
+            std::string name = xml_attr_or(st, "name", "");
+            auto kids = children(st);
+            if (kids.size() != 1) ctx.fail(st, "SimpleType \"" + name + "\"", "must have exactly one type element");
+            SimpleType t{str(kids[0]->name), xml_attr_or(kids[0], "unit", "")};
+            if (!t.unit.empty() && !units.count(t.unit))
+                ctx.fail(st, "SimpleType \"" + name + "\"", "unit \"" + t.unit + "\" is not defined in UnitDefinitions");
+            if (!types.emplace(name, t).second) ctx.fail(st, "SimpleType \"" + name + "\"", "duplicate type name");
+        }
+    }
+
+    if (const xmlNode* lc = child(root, "LogCategories"))
+        for (const xmlNode* c : children(lc, "Category")) md.log_categories.push_back(xml_attr_or(c, "name", ""));
+
+    if (const xmlNode* de = child(root, "DefaultExperiment")) {
+        md.default_experiment.start_time = double_attr(ctx, de, "startTime", "DefaultExperiment");
+        md.default_experiment.stop_time = double_attr(ctx, de, "stopTime", "DefaultExperiment");
+        md.default_experiment.tolerance = double_attr(ctx, de, "tolerance", "DefaultExperiment");
+        md.default_experiment.step_size = double_attr(ctx, de, "stepSize", "DefaultExperiment");
+    }
+
+    const xmlNode* mv = child(root, "ModelVariables");
+    if (!mv) ctx.fail(root, "fmiModelDescription", "missing <ModelVariables>");
+    std::set<std::string> names;
+    bool seen_independent = false;
+    std::vector<const xmlNode*> var_nodes;
+    for (const xmlNode* sv : children(mv, "ScalarVariable")) {
+        ScalarVariable v;
+        v.line = static_cast<int>(xmlGetLineNo(sv));
+        if (!xml_attr(sv, "name", v.name) || v.name.empty())
+            ctx.fail(sv, "ScalarVariable", "missing name");
+        const std::string element = "ScalarVariable \"" + v.name + "\"";
+        if (!names.insert(v.name).second) ctx.fail(sv, element, "duplicate variable name");
+        std::string vr;
+        if (!xml_attr(sv, "valueReference", vr)) ctx.fail(sv, element, "missing valueReference");
+        auto vr_num = parse_xs_unsigned(vr);
+        if (!vr_num || *vr_num > 0xFFFFFFFFul) ctx.fail(sv, element, "valueReference=\"" + vr + "\" is not an unsigned int");
+        v.value_reference = static_cast<std::uint32_t>(*vr_num);
+        v.description = xml_attr_or(sv, "description", "");
+        v.causality = xml_attr_or(sv, "causality", "local");
+        v.variability = xml_attr_or(sv, "variability", "continuous");
+        bool has_initial = xml_attr(sv, "initial", v.initial);
+        auto kids = children(sv);
+        const xmlNode* te = nullptr;
+        for (const xmlNode* k : kids) {
+            std::string kn = str(k->name);
+            if (kn == "Real" || kn == "Integer" || kn == "Boolean" || kn == "String" || kn == "Enumeration") {
+                if (te) ctx.fail(sv, element, "more than one type element");
+                te = k;
+            }
+        }
+        if (!te) ctx.fail(sv, element, "missing type element (Real, Integer, Boolean, String or Enumeration)");
+        v.type = str(te->name);
+        std::string start;
+        if (xml_attr(te, "start", start)) v.start = start;
+        v.declared_type = xml_attr_or(te, "declaredType", "");
+        if (!v.declared_type.empty()) {
+            auto it = types.find(v.declared_type);
+            if (it == types.end())
+                ctx.fail(sv, element, "declaredType \"" + v.declared_type + "\" is not defined in TypeDefinitions");
+            if (it->second.type != v.type)
+                ctx.fail(sv, element, "declaredType \"" + v.declared_type + "\" is a " + it->second.type +
+                                          " type, the variable is " + v.type);
+            if (v.type == "Real") v.unit = it->second.unit;  // the variable's own unit overrides below
+        } else if (v.type == "Enumeration") {
+            ctx.fail(sv, element, "Enumeration variable requires declaredType");
+        }
+        if (v.type == "Real") {
+            std::string u;
+            if (xml_attr(te, "unit", u)) v.unit = u;
+            v.display_unit = xml_attr_or(te, "displayUnit", "");
+            if (!v.unit.empty() && !units.count(v.unit))
+                ctx.fail(sv, element, "unit \"" + v.unit + "\" is not defined in UnitDefinitions");
+            std::string d;
+            if (xml_attr(te, "derivative", d)) {
+                auto di = parse_xs_unsigned(d);
+                if (!di || *di < 1) ctx.fail(sv, element, "derivative=\"" + d + "\" is not a ScalarVariable index");
+                v.derivative = *di;
+            }
+        }
+        check_start_lexical(ctx, te, v, element);
+        check_variable_rules(ctx, sv, v, element, has_initial);
+        if (v.causality == "independent") {
+            if (seen_independent) ctx.fail(sv, element, "more than one variable with causality \"independent\"");
+            seen_independent = true;
+        }
+        md.variables.push_back(std::move(v));
+        var_nodes.push_back(sv);
+    }
+    const std::size_t n = md.variables.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto& v = md.variables[i];
+        if (v.derivative && (*v.derivative > n || md.variables[*v.derivative - 1].type != "Real"))
+            ctx.fail(var_nodes[i], "ScalarVariable \"" + v.name + "\"",
+                     "derivative=\"" + std::to_string(*v.derivative) + "\" does not name a Real variable");
+    }
+
+    const xmlNode* ms = child(root, "ModelStructure");
+    if (!ms) ctx.fail(root, "fmiModelDescription", "missing <ModelStructure>");
+
+    // Outputs: exactly one Unknown per causality="output" variable (FMPy and fmusim insist).
+    std::set<std::size_t> listed;
+    if (const xmlNode* outs = child(ms, "Outputs")) {
+        for (const xmlNode* u : children(outs, "Unknown")) {
+            const std::string element = "ModelStructure/Outputs/Unknown";
+            std::size_t idx = index_attr(ctx, u, n, element);
+            const auto& v = md.variables[idx - 1];
+            if (v.causality != "output")
+                ctx.fail(u, element, "index " + std::to_string(idx) + " (\"" + v.name + "\") has causality \"" +
+                                         v.causality + "\", not output");
+            if (!listed.insert(idx).second)
+                ctx.fail(u, element, "output \"" + v.name + "\" listed twice");
+            OutputDependency od;
+            od.index = idx;
+            std::string deps;
+            if (xml_attr(u, "dependencies", deps)) od.dependencies = parse_index_list(ctx, u, deps, n, element, "dependencies");
+            std::string kinds;
+            if (xml_attr(u, "dependenciesKind", kinds)) {
+                if (!od.dependencies) ctx.fail(u, element, "dependenciesKind without dependencies");
+                std::istringstream is(kinds);
+                std::size_t count = 0;
+                std::string tok;
+                while (is >> tok) ++count;
+                if (count != od.dependencies->size())
+                    ctx.fail(u, element, "dependenciesKind has " + std::to_string(count) + " items, dependencies has " +
+                                             std::to_string(od.dependencies->size()));
+            }
+            md.outputs.push_back(std::move(od));
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i)
+        if (md.variables[i].causality == "output" && !listed.count(i + 1))
+            ctx.fail(var_nodes[i], "ModelStructure/Outputs",
+                     "output \"" + md.variables[i].name + "\" (index " + std::to_string(i + 1) + ") is not listed");
+
+    if (const xmlNode* ders = child(ms, "Derivatives")) {
+        for (const xmlNode* u : children(ders, "Unknown")) {
+            const std::string element = "ModelStructure/Derivatives/Unknown";
+            std::size_t idx = index_attr(ctx, u, n, element);
+            if (!md.variables[idx - 1].derivative)
+                ctx.fail(u, element, "\"" + md.variables[idx - 1].name + "\" has no derivative attribute");
+            md.derivatives.push_back(idx);
+        }
+    }
+
+    // InitialUnknowns: exactly {outputs approx|calculated} + {calculatedParameters} + {listed
+    // derivatives and their states with approx|calculated}, sorted, no duplicates.
+    std::set<std::size_t> expected;
+    auto not_exact = [&](std::size_t idx) {
+        const auto& in = md.variables[idx - 1].initial;
+        return in == "approx" || in == "calculated";
+    };
+    for (std::size_t i = 1; i <= n; ++i) {
+        const auto& v = md.variables[i - 1];
+        if ((v.causality == "output" && not_exact(i)) || v.causality == "calculatedParameter") expected.insert(i);
+    }
+    for (std::size_t d : md.derivatives) {
+        if (not_exact(d)) expected.insert(d);
+        std::size_t s = *md.variables[d - 1].derivative;
+        if (not_exact(s)) expected.insert(s);
+    }
+    const xmlNode* iu = child(ms, "InitialUnknowns");
+    for (const xmlNode* u : children(iu, "Unknown")) {
+        const std::string element = "ModelStructure/InitialUnknowns/Unknown";
+        std::size_t idx = index_attr(ctx, u, n, element);
+        if (!md.initial_unknowns.empty() && idx <= md.initial_unknowns.back())
+            ctx.fail(u, element, "indices must be sorted and unique (index " + std::to_string(idx) + ")");
+        if (!expected.count(idx))
+            ctx.fail(u, element, "\"" + md.variables[idx - 1].name + "\" (index " + std::to_string(idx) +
+                                     ") is not an initial unknown (causality \"" + md.variables[idx - 1].causality +
+                                     "\", initial \"" + md.variables[idx - 1].initial + "\")");
+        std::string deps;
+        if (xml_attr(u, "dependencies", deps)) parse_index_list(ctx, u, deps, n, element, "dependencies");
+        md.initial_unknowns.push_back(idx);
+    }
+    for (std::size_t idx : expected)
+        if (std::find(md.initial_unknowns.begin(), md.initial_unknowns.end(), idx) == md.initial_unknowns.end())
+            ctx.fail(iu ? iu : ms, "ModelStructure/InitialUnknowns",
+                     "\"" + md.variables[idx - 1].name + "\" (index " + std::to_string(idx) + ") must be listed");
+    return md;
+}
+
+}  // namespace rotorsim::master
