@@ -1,5 +1,6 @@
 # rotorsim_add_fmu(NAME <Name> SOURCES <binding sources...>
-#                  [RESOURCES <files...>] [DOCUMENTATION <files...>])
+#                  [RESOURCES <files...>] [DOCUMENTATION <files...>]
+#                  [XML <modelDescription.xml>] [OUTPUT_DIR <dir>])
 #
 # Builds the FMU <Name> (modelIdentifier = <Name>) from one binding and the generic export layer,
 # and assembles build/fmus/<Name>.fmu:
@@ -7,18 +8,27 @@
 #   binaries/linux64/<Name>.so     <- the binding + export layer, dependencies linked statically
 #   resources/...                  <- RESOURCES
 #   documentation/...              <- DOCUMENTATION (index.html first)
+# XML and OUTPUT_DIR default to modelDescription/<Name>.xml and build/fmus (tests override them).
 # Before zipping, the build validates the XML against the FMI 2.0 schema and checks the binding's
 # variable table against it (packaging/mdcheck.cpp), so binary and XML cannot drift.
 
 set(ROTORSIM_PACKAGING_DIR ${CMAKE_CURRENT_LIST_DIR})
 
 function(rotorsim_add_fmu)
-  cmake_parse_arguments(FMU "" "NAME" "SOURCES;RESOURCES;DOCUMENTATION" ${ARGN})
+  cmake_parse_arguments(FMU "" "NAME;XML;OUTPUT_DIR" "SOURCES;RESOURCES;DOCUMENTATION" ${ARGN})
   if(NOT FMU_NAME OR NOT FMU_SOURCES)
     message(FATAL_ERROR "rotorsim_add_fmu: NAME and SOURCES are required")
   endif()
   set(name ${FMU_NAME})
   set(xml ${CMAKE_SOURCE_DIR}/modelDescription/${name}.xml)
+  if(FMU_XML)
+    set(xml ${FMU_XML})
+  endif()
+  set(out_dir ${ROTORSIM_FMU_DIR})
+  if(FMU_OUTPUT_DIR)
+    set(out_dir ${FMU_OUTPUT_DIR})
+    file(MAKE_DIRECTORY ${out_dir})
+  endif()
   if(NOT EXISTS ${xml})
     message(FATAL_ERROR "rotorsim_add_fmu(${name}): ${xml} does not exist")
   endif()
@@ -44,18 +54,19 @@ function(rotorsim_add_fmu)
   # Binding versus modelDescription.xml, and the XML against the standard's schema.
   add_executable(${name}_mdcheck ${ROTORSIM_PACKAGING_DIR}/mdcheck.cpp $<TARGET_OBJECTS:${name}_binding>)
   target_link_libraries(${name}_mdcheck PRIVATE rotorsim_fmu_export rotorsim_modeldesc)
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/fmu_staging)
   set(stamp ${CMAKE_BINARY_DIR}/fmu_staging/${name}.checked)
   add_custom_command(OUTPUT ${stamp}
     COMMAND ${XMLLINT} --noout --nonet --schema ${ROTORSIM_FMI2_XSD} ${xml}
     COMMAND $<TARGET_FILE:${name}_mdcheck> ${xml}
     COMMAND ${CMAKE_COMMAND} -E touch ${stamp}
     DEPENDS ${xml} ${name}_mdcheck
-    COMMENT "Checking modelDescription/${name}.xml against the FMI 2.0 schema and the binding"
+    COMMENT "Checking ${name}'s modelDescription.xml against the FMI 2.0 schema and the binding"
     VERBATIM)
 
   # Stage and zip.
   set(stage ${CMAKE_BINARY_DIR}/fmu_staging/${name})
-  set(fmu ${ROTORSIM_FMU_DIR}/${name}.fmu)
+  set(fmu ${out_dir}/${name}.fmu)
   set(copy_cmds)
   foreach(f ${FMU_RESOURCES})
     list(APPEND copy_cmds COMMAND ${CMAKE_COMMAND} -E copy ${f} ${stage}/resources/)
@@ -76,4 +87,7 @@ function(rotorsim_add_fmu)
     COMMENT "Packaging ${name}.fmu"
     VERBATIM)
   add_custom_target(${name}_fmu ALL DEPENDS ${fmu})
+  if(NOT FMU_OUTPUT_DIR)
+    set_property(GLOBAL APPEND PROPERTY ROTORSIM_FMUS ${fmu})  # the product FMUs, for the tests
+  endif()
 endfunction()

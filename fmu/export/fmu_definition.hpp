@@ -24,8 +24,6 @@ struct FmuDefinition {
 
 const FmuDefinition& fmu_definition();
 
-}  // namespace rotorsim::fmu
-
 // Log categories every FMU of ours declares in its <LogCategories>, in this order (the standard's
 // names, facts note section 3). The export layer logs only with these.
 inline const std::vector<std::string>& log_categories() {
@@ -33,3 +31,6 @@ inline const std::vector<std::string>& log_categories() {
                                                "logStatusError", "logStatusFatal", "logAll"};
     return c;
 }
+
+}  // namespace rotorsim::fmu
+
