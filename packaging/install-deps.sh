@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs rotorsim's build and test dependencies from Debian 12 packages (see README.md).
+# Skips apt entirely when everything is already installed, so repeated runs cost nothing.
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config          # toolchain
+  libeigen3-dev                             # linear algebra
+  libsundials-dev                           # CVODE (static archives are linked into the FMUs)
+  libsuitesparse-dev                        # KLU sparse solver
+  libxml2-dev libxml2-utils                 # modelDescription / SSP parsing, xmllint schema checks
+  libzip-dev                                # FMU and SSP archives
+  libcli11-dev libfmt-dev                   # command lines, formatting
+  libgtest-dev libbenchmark-dev             # tests and benchmarks
+  binutils                                  # nm / readelf checks of the FMU binaries
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+echo "installing: ${missing[*]}"
+sudo_cmd=()
+[ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
