@@ -45,8 +45,12 @@ function(rotorsim_add_fmu)
   set_target_properties(${name} PROPERTIES
     PREFIX "" OUTPUT_NAME ${name} SUFFIX ".so"
     LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fmu_binaries)
+  if(NOT ROTORSIM_SANITIZE)
+    # Not in sanitizer builds: a static libstdc++ allocates its exception pool inside the .so,
+    # and LeakSanitizer reports it as leaked once the importer dlcloses the FMU.
+    target_link_options(${name} PRIVATE -static-libstdc++ -static-libgcc)
+  endif()
   target_link_options(${name} PRIVATE
-    -static-libstdc++ -static-libgcc
     -Wl,--exclude-libs,ALL -Wl,-Bsymbolic -Wl,--no-undefined
     -Wl,--version-script=${ROTORSIM_PACKAGING_DIR}/fmi2_exports.map)
   set_property(TARGET ${name} APPEND PROPERTY LINK_DEPENDS ${ROTORSIM_PACKAGING_DIR}/fmi2_exports.map)
