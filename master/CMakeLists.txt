@@ -9,3 +9,30 @@ add_library(rotorsim_modeldesc STATIC
   lexical.cpp)
 target_include_directories(rotorsim_modeldesc PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(rotorsim_modeldesc PUBLIC LibXml2::LibXml2)
+
+# Everything but main, so the tests can exercise the pieces directly.
+add_library(rotorsim_master_core STATIC
+  temp_dir.cpp
+  zip_extract.cpp
+  fmu_loader.cpp
+  fmu_instance.cpp
+  ssp_reader.cpp
+  scenario.cpp
+  system_graph.cpp
+  cosim.cpp
+  csv_writer.cpp
+  csv_compare.cpp
+  cli.cpp)
+target_link_libraries(rotorsim_master_core PUBLIC rotorsim_modeldesc rotorsim_fmi2_headers
+  PRIVATE PkgConfig::LIBZIP CLI11::CLI11 fmt::fmt ${CMAKE_DL_LIBS})
+# fmt is used in public headers' implementations only; tests using fmt link it themselves.
+# The schemas at run time: installed next to the binary, or (build tree, CI) the source tree.
+target_compile_definitions(rotorsim_master_core PRIVATE
+  ROTORSIM_SOURCE_SCHEMA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/schemas")
+
+add_executable(rotorsim-master main.cpp)
+target_link_libraries(rotorsim-master PRIVATE rotorsim_master_core)
+set_target_properties(rotorsim-master PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+install(TARGETS rotorsim-master RUNTIME DESTINATION bin)
+install(DIRECTORY schemas/ DESTINATION share/rotorsim/schemas)

@@ -1,0 +1,163 @@
+#include "master/cli.hpp"
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <exception>
+#include <new>
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "master/cosim.hpp"
+#include "master/csv_compare.hpp"
+#include "master/fmu_instance.hpp"
+#include "master/scenario.hpp"
+#include "master/temp_dir.hpp"
+
+namespace rotorsim::master {
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+
+extern "C" void on_signal(int) { g_interrupted.store(true); }
+
+// Ctrl-C or a CI timeout ends the run between steps, so the result file is closed and the
+// temporary folder removed instead of being left behind.
+void install_signal_handlers() {
+    struct sigaction sa{};
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
+}
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+struct RunArgs {
+    std::string file, output, expect, algorithm = "gauss-seidel";
+    std::optional<double> start, stop, step;
+    std::vector<std::string> sets, records;
+    double rtol = 1e-6, atol = 1e-9;
+    bool log = false, no_progress = false, refuse_loops = false;
+};
+
+int do_run(const RunArgs& a) {
+    install_signal_handlers();
+    TempDir tmp;
+    Scenario s;
+    if (ends_with(a.file, ".fmu")) s = load_fmu_scenario(a.file, tmp);
+    else if (ends_with(a.file, ".ssd") || ends_with(a.file, ".ssp")) s = load_ssp_scenario(a.file, tmp);
+    else throw InputError(a.file + ": unknown file type (expected .fmu, .ssd or .ssp)");
+    for (const auto& x : a.sets) add_set_option(s, x);
+    for (const auto& x : a.records) add_record_option(s, x);
+
+    RunOptions opt;
+    opt.start = a.start ? *a.start : s.start.value_or(0.0);
+    if (!a.stop && !s.stop)
+        throw InputError(s.file + ": DefaultExperiment: no stop time; give --stop");
+    opt.stop = a.stop ? *a.stop : *s.stop;
+    if (!a.step && !s.step)
+        throw InputError(s.file + ": DefaultExperiment: no step size; give --step");
+    opt.step = a.step ? *a.step : *s.step;
+    opt.algorithm = a.algorithm == "jacobi" ? Algorithm::Jacobi : Algorithm::GaussSeidel;
+    opt.log_debug = a.log;
+    opt.progress = !a.no_progress && isatty(STDERR_FILENO);
+    opt.refuse_loops = a.refuse_loops;
+    opt.interrupted = &g_interrupted;
+    step_count(opt.start, opt.stop, opt.step, s.file);  // refuse a bad grid before creating the output
+
+    // Without --output the rows go to stdout, unless they are only needed for --expect.
+    std::string out_path = a.output.empty() ? (a.expect.empty() ? "-" : tmp.path() + "/results.csv") : a.output;
+    RunResult r;
+    {
+        CsvWriter w(out_path);
+        std::vector<std::string> cols;
+        for (const auto& c : s.columns) cols.push_back(c.name);
+        w.header(cols);
+        r = run_scenario(s, opt, &w);
+        w.close();
+    }
+    if (r.ended_by_fmu) std::fprintf(stderr, "rotorsim-master: note: %s\n", r.note.c_str());
+    if (!a.expect.empty()) {
+        std::string shown = a.output.empty() ? "results" : a.output;
+        CompareResult c = compare_csv(read_csv(out_path, shown), read_csv(a.expect), a.rtol, a.atol);
+        if (!c.ok) {
+            std::fprintf(stderr, "rotorsim-master: %s: %s (expected %s)\n", shown.c_str(), c.message.c_str(),
+                         a.expect.c_str());
+            return 1;
+        }
+    }
+    return 0;
+}
+
+int do_compare(const std::string& result, const std::string& reference, double rtol, double atol) {
+    CompareResult c = compare_csv(read_csv(result), read_csv(reference), rtol, atol);
+    if (!c.ok) {
+        std::fprintf(stderr, "rotorsim-master: %s: %s (reference %s)\n", result.c_str(), c.message.c_str(),
+                     reference.c_str());
+        return 1;
+    }
+    return 0;
+}
+
+}  // namespace
+
+int run_cli(int argc, char** argv) {
+    CLI::App app{"rotorsim-master: runs FMI 2.0 co-simulation FMUs and SSP 1.0 systems"};
+    app.require_subcommand(1);
+    RunArgs ra;
+    auto* run = app.add_subcommand("run", "simulate one FMU (.fmu) or an SSP system (.ssd, .ssp)");
+    run->add_option("file", ra.file, ".fmu, .ssd or .ssp")->required();
+    run->add_option("--start", ra.start, "start time (default: DefaultExperiment, else 0)");
+    run->add_option("--stop", ra.stop, "stop time (default: DefaultExperiment)");
+    run->add_option("--step", ra.step, "communication step (default: DefaultExperiment stepSize / rotorsim annotation)");
+    run->add_option("--output,-o", ra.output, "result CSV (default: stdout)");
+    run->add_option("--set", ra.sets, "Component.variable=value (single FMU: variable=value), repeatable");
+    run->add_option("--record", ra.records, "also record Component.variable (locals, parameters), repeatable");
+    run->add_option("--algorithm", ra.algorithm, "gauss-seidel (default) or jacobi")
+        ->check(CLI::IsMember({"gauss-seidel", "jacobi"}));
+    run->add_flag("--log", ra.log, "enable the FMUs' debug logging (all categories)");
+    run->add_option("--expect", ra.expect, "reference CSV: fail if the result differs beyond tolerance");
+    run->add_option("--rtol", ra.rtol, "relative tolerance for --expect (default 1e-6)");
+    run->add_option("--atol", ra.atol, "absolute tolerance for --expect (default 1e-9)");
+    run->add_flag("--refuse-loops", ra.refuse_loops, "fail on an algebraic loop instead of running it with a delay");
+    run->add_flag("--no-progress", ra.no_progress, "no progress line on stderr");
+
+    std::string result, reference;
+    double rtol = 1e-6, atol = 1e-9;
+    auto* cmp = app.add_subcommand("compare", "compare a result CSV with a reference CSV");
+    cmp->add_option("result", result, "result CSV")->required();
+    cmp->add_option("reference", reference, "reference CSV")->required();
+    cmp->add_option("--rtol", rtol, "relative tolerance (default 1e-6)");
+    cmp->add_option("--atol", atol, "absolute tolerance (default 1e-9)");
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        if (e.get_exit_code() == 0) return app.exit(e);  // --help
+        std::fprintf(stderr, "rotorsim-master: usage: %s\n", e.what());
+        return 2;
+    }
+    try {
+        if (*run) return do_run(ra);
+        return do_compare(result, reference, rtol, atol);
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "rotorsim-master: %s\n", e.what());
+    } catch (const SimulationError& e) {
+        std::fprintf(stderr, "rotorsim-master: %s\n", e.what());
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "rotorsim-master: out of memory\n");
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "rotorsim-master: %s\n", e.what());
+    } catch (...) {
+        std::fprintf(stderr, "rotorsim-master: unknown error\n");
+    }
+    return 1;
+}
+
+}  // namespace rotorsim::master

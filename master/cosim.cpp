@@ -1,0 +1,305 @@
+#include "master/cosim.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "master/fmu_instance.hpp"
+#include "master/system_graph.hpp"
+
+namespace rotorsim::master {
+namespace {
+
+enum Kind { kReal = 0, kInt = 1, kBool = 2, kStr = 3 };
+
+Kind kind_of(const std::string& type) {
+    if (type == "Real") return kReal;
+    if (type == "Boolean") return kBool;
+    if (type == "String") return kStr;
+    return kInt;  // Integer and Enumeration travel as fmi2Integer
+}
+
+struct Slot {
+    Kind kind = kReal;
+    std::size_t pos = 0;
+};
+
+// Values of one component exchanged in one direction, grouped by base type so each exchange is
+// at most four fmi2Get/fmi2Set calls per component, whatever the number of connections.
+struct Buffer {
+    std::vector<fmi2ValueReference> vr[4];
+    std::vector<double> r;
+    std::vector<int> i, b;
+    std::vector<std::string> s;
+
+    Slot add(Kind k, fmi2ValueReference ref) {
+        vr[k].push_back(ref);
+        switch (k) {
+        case kReal: r.push_back(0); break;
+        case kInt: i.push_back(0); break;
+        case kBool: b.push_back(0); break;
+        case kStr: s.emplace_back(); break;
+        }
+        return {k, vr[k].size() - 1};
+    }
+};
+
+struct Transfer {
+    std::size_t src_comp;
+    Slot src, dst;
+    double factor, offset;
+};
+
+struct Comp {
+    std::unique_ptr<Instance> inst;
+    Buffer reads;                    // link sources first, then recorded-only variables
+    std::size_t n_link_reads[4]{};   // prefix of reads that may be read in initialization mode
+    std::map<std::size_t, Slot> read_slot;  // var index -> slot in reads
+    Buffer writes;                   // inputs fed by step links
+    std::vector<Transfer> step_in;
+    Buffer init_writes;              // step links and parameter links, for initialization mode
+    std::vector<Transfer> init_in;
+};
+
+void get_all(Comp& c, bool init_mode) {
+    auto& rd = c.reads;
+    auto n = [&](Kind k) { return init_mode ? c.n_link_reads[k] : rd.vr[k].size(); };
+    c.inst->get_real(rd.vr[kReal].data(), n(kReal), rd.r.data());
+    c.inst->get_integer(rd.vr[kInt].data(), n(kInt), rd.i.data());
+    c.inst->get_boolean(rd.vr[kBool].data(), n(kBool), rd.b.data());
+    c.inst->get_string(rd.vr[kStr].data(), n(kStr), rd.s.data());
+}
+
+// Copies source values into `buf` (returns whether anything changed) and sets them.
+bool transfer_and_set(std::vector<Comp>& comps, Comp& c, Buffer& buf, const std::vector<Transfer>& in) {
+    bool changed = false;
+    for (const auto& t : in) {
+        const Buffer& src = comps[t.src_comp].reads;
+        switch (t.dst.kind) {
+        case kReal: {
+            double v = t.factor * src.r[t.src.pos] + t.offset;
+            changed |= buf.r[t.dst.pos] != v;
+            buf.r[t.dst.pos] = v;
+            break;
+        }
+        case kInt:
+            changed |= buf.i[t.dst.pos] != src.i[t.src.pos];
+            buf.i[t.dst.pos] = src.i[t.src.pos];
+            break;
+        case kBool:
+            changed |= buf.b[t.dst.pos] != src.b[t.src.pos];
+            buf.b[t.dst.pos] = src.b[t.src.pos];
+            break;
+        case kStr:
+            changed |= buf.s[t.dst.pos] != src.s[t.src.pos];
+            buf.s[t.dst.pos] = src.s[t.src.pos];
+            break;
+        }
+    }
+    c.inst->set_real(buf.vr[kReal].data(), buf.vr[kReal].size(), buf.r.data());
+    c.inst->set_integer(buf.vr[kInt].data(), buf.vr[kInt].size(), buf.i.data());
+    c.inst->set_boolean(buf.vr[kBool].data(), buf.vr[kBool].size(), buf.b.data());
+    c.inst->set_string(buf.vr[kStr].data(), buf.vr[kStr].size(), buf.s.data());
+    return changed;
+}
+
+void set_value(Instance& inst, const ScalarVariable& v, const Value& val) {
+    fmi2ValueReference vr = v.value_reference;
+    if (auto* d = std::get_if<double>(&val)) inst.set_real(&vr, 1, d);
+    else if (auto* i = std::get_if<int>(&val)) inst.set_integer(&vr, 1, i);
+    else if (auto* b = std::get_if<bool>(&val)) {
+        int x = *b ? fmi2True : fmi2False;
+        inst.set_boolean(&vr, 1, &x);
+    } else {
+        inst.set_string(&vr, 1, &std::get<std::string>(val));
+    }
+}
+
+std::string join(const std::vector<std::string>& v, const char* sep) {
+    std::string out;
+    for (const auto& x : v) out += (out.empty() ? "" : sep) + x;
+    return out;
+}
+
+}  // namespace
+
+std::size_t step_count(double start, double stop, double h, const std::string& file) {
+    if (!(h > 0) || !std::isfinite(h)) throw InputError(fmt::format("{}: --step: {} is not a positive step size", file, h));
+    if (!(stop > start)) throw InputError(fmt::format("{}: --stop: stop time {} is not after start time {}", file, stop, start));
+    double n = (stop - start) / h;
+    double rounded = std::round(n);
+    // A shorter last step would need canHandleVariableCommunicationStepSize; a whole number of
+    // steps keeps every communication point on the t0 + i*h grid.
+    if (std::abs(n - rounded) > 1e-9 * std::max(1.0, n))
+        throw InputError(fmt::format("{}: --step: (stop - start) = {} is not a whole number of steps of {}", file,
+                                     stop - start, h));
+    if (rounded > 1e12) throw InputError(fmt::format("{}: --step: {} steps is too many", file, rounded));
+    return static_cast<std::size_t>(rounded);
+}
+
+RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out) {
+    const std::size_t nsteps = step_count(opt.start, opt.stop, opt.step, s.file);
+    const std::size_t nc = s.fmus.size();
+
+    std::vector<const ModelDescription*> mds;
+    for (const auto& f : s.fmus) mds.push_back(&f->md());
+    SystemGraph graph = analyse_system(mds, s.names, s.links);
+    for (const auto& loop : graph.loops) {
+        std::string msg = fmt::format("{}: algebraic loop (direct feedthrough in a cycle): {} -> {}", s.file,
+                                      join(loop, " -> "), loop.front());
+        if (opt.refuse_loops) throw InputError(msg + " (refused by --refuse-loops)");
+        std::fprintf(stderr,
+                     "rotorsim-master: warning: %s; it is run without iteration, so the loop carries a one-step "
+                     "delay\n",
+                     msg.c_str());
+    }
+
+    std::vector<Comp> comps(nc);
+    // Reads: link sources first (readable in initialization mode), then recorded columns.
+    for (const auto& l : s.links) {
+        Comp& c = comps[l.src.comp];
+        if (c.read_slot.count(l.src.var)) continue;
+        const ScalarVariable& v = s.var(l.src);
+        c.read_slot[l.src.var] = c.reads.add(kind_of(v.type), v.value_reference);
+    }
+    for (auto& c : comps)
+        for (int k = 0; k < 4; ++k) c.n_link_reads[k] = c.reads.vr[k].size();
+    for (const auto& col : s.columns) {
+        Comp& c = comps[col.var.comp];
+        if (c.read_slot.count(col.var.var)) continue;
+        const ScalarVariable& v = s.var(col.var);
+        c.read_slot[col.var.var] = c.reads.add(kind_of(v.type), v.value_reference);
+    }
+    for (const auto& l : s.links) {
+        Comp& c = comps[l.dst.comp];
+        const ScalarVariable& v = s.var(l.dst);
+        Kind k = kind_of(v.type);
+        Slot src = comps[l.src.comp].read_slot.at(l.src.var);
+        c.init_in.push_back({l.src.comp, src, c.init_writes.add(k, v.value_reference), l.factor, l.offset});
+        if (!l.init_only) c.step_in.push_back({l.src.comp, src, c.writes.add(k, v.value_reference), l.factor, l.offset});
+    }
+    std::vector<std::pair<std::size_t, Slot>> column_slots;
+    for (const auto& col : s.columns) column_slots.push_back({col.var.comp, comps[col.var.comp].read_slot.at(col.var.var)});
+
+    auto write_row = [&](double t) {
+        if (!out) return;
+        out->begin_row(t);
+        for (const auto& [ci, slot] : column_slots) {
+            const Buffer& b = comps[ci].reads;
+            switch (slot.kind) {
+            case kReal: out->real(b.r[slot.pos]); break;
+            case kInt: out->integer(b.i[slot.pos]); break;
+            case kBool: out->integer(b.b[slot.pos]); break;
+            case kStr: out->text(b.s[slot.pos]); break;
+            }
+        }
+        out->end_row();
+    };
+    auto check_interrupt = [&] {
+        if (opt.interrupted && opt.interrupted->load()) throw SimulationError(s.file + ": interrupted");
+    };
+
+    // Instantiate -> start values -> SetupExperiment -> EnterInitializationMode -> inputs and
+    // exchange -> ExitInitializationMode (fmi2-cs-facts.md section 12).
+    for (std::size_t c = 0; c < nc; ++c) comps[c].inst = std::make_unique<Instance>(*s.fmus[c], s.names[c], opt.log_debug);
+    for (const auto& a : s.assignments)
+        if (s.var(a.target).causality != "input") set_value(*comps[a.target.comp].inst, s.var(a.target), a.value);
+    for (std::size_t c = 0; c < nc; ++c) {
+        std::optional<double> tol = s.tolerance;
+        if (!tol) tol = s.fmus[c]->md().default_experiment.tolerance;
+        comps[c].inst->setup_experiment(opt.start, opt.stop, tol);
+    }
+    for (auto& c : comps) c.inst->enter_initialization();
+    for (const auto& a : s.assignments)
+        if (s.var(a.target).causality == "input") set_value(*comps[a.target.comp].inst, s.var(a.target), a.value);
+    // In topological order one pass settles every value; an algebraic loop gets a bounded
+    // fixed-point iteration (set and get may interleave in initialization mode).
+    const int max_passes = graph.loops.empty() ? 1 : 50;
+    bool settled = false;
+    for (int pass = 0; pass < max_passes && !settled; ++pass) {
+        settled = pass > 0;
+        for (std::size_t ci : graph.order) {
+            Comp& c = comps[ci];
+            if (!c.init_in.empty() && transfer_and_set(comps, c, c.init_writes, c.init_in)) settled = false;
+            get_all(c, true);
+        }
+    }
+    if (!settled && max_passes > 1)
+        std::fprintf(stderr, "rotorsim-master: warning: %s: initial values of the algebraic loop did not settle in %d "
+                             "passes\n",
+                     s.file.c_str(), max_passes);
+    for (auto& c : comps) c.inst->exit_initialization();
+    for (auto& c : comps) get_all(c, false);
+
+    RunResult result;
+    write_row(opt.start);
+    result.end_time = opt.start;
+
+    const bool tty_progress = opt.progress;
+    auto last_progress = std::chrono::steady_clock::now();
+    bool progress_shown = false;
+    for (std::size_t i = 0; i < nsteps; ++i) {
+        check_interrupt();
+        // Both ends from the grid: h_i = t_{i+1} - t_i keeps every point exactly t0 + i*h.
+        const double t = opt.start + static_cast<double>(i) * opt.step;
+        const double t_next = (i + 1 == nsteps) ? opt.stop : opt.start + static_cast<double>(i + 1) * opt.step;
+        const double h = t_next - t;
+        const Instance* ended = nullptr;
+        if (opt.algorithm == Algorithm::GaussSeidel) {
+            for (std::size_t ci : graph.order) {
+                Comp& c = comps[ci];
+                if (!c.step_in.empty()) transfer_and_set(comps, c, c.writes, c.step_in);
+                if (c.inst->do_step(t, h) == StepOutcome::Terminated) {
+                    ended = c.inst.get();
+                    break;
+                }
+                get_all(c, false);
+            }
+        } else {
+            // Every component sees the others' outputs at t: all sets before any step.
+            for (auto& c : comps)
+                if (!c.step_in.empty()) transfer_and_set(comps, c, c.writes, c.step_in);
+            for (auto& c : comps)
+                if (c.inst->do_step(t, h) == StepOutcome::Terminated) {
+                    ended = c.inst.get();
+                    break;
+                }
+            if (!ended)
+                for (auto& c : comps) get_all(c, false);
+        }
+        if (ended) {
+            result.ended_by_fmu = true;
+            result.note = fmt::format("{}: instance \"{}\" ended the simulation at t={} (fmi2Discard with "
+                                      "fmi2Terminated); last row at t={}",
+                                      ended->fmu().display(), ended->name(), ended->last_successful_time(),
+                                      result.end_time);
+            break;
+        }
+        write_row(t_next);
+        result.end_time = t_next;
+        result.steps = i + 1;
+        if (tty_progress) {
+            auto now = std::chrono::steady_clock::now();
+            if (now - last_progress > std::chrono::milliseconds(250)) {
+                std::fprintf(stderr, "\r  t = %.6g / %.6g  (%3.0f%%)", t_next, opt.stop,
+                             100.0 * static_cast<double>(i + 1) / static_cast<double>(nsteps));
+                std::fflush(stderr);
+                last_progress = now;
+                progress_shown = true;
+            }
+        }
+    }
+    if (progress_shown) std::fprintf(stderr, "\r\033[K");
+    // Terminate explicitly (not in the destructors) so a failing fmi2Terminate is reported.
+    for (auto& c : comps) {
+        InstanceState st = c.inst->state();
+        if (st == InstanceState::StepComplete || st == InstanceState::StepFailed) c.inst->terminate();
+    }
+    comps.clear();  // FreeInstance, while the libraries are still loaded
+    return result;
+}
+
+}  // namespace rotorsim::master

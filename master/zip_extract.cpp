@@ -1,0 +1,167 @@
+#include "master/zip_extract.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <memory>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <zip.h>
+
+#include "master/model_description.hpp"
+
+namespace rotorsim::master {
+namespace {
+
+struct ZipClose {
+    void operator()(zip_t* z) const { zip_discard(z); }
+};
+struct ZipFileClose {
+    void operator()(zip_file_t* f) const { zip_fclose(f); }
+};
+struct Fd {
+    int fd = -1;
+    ~Fd() {
+        if (fd >= 0) ::close(fd);
+    }
+};
+
+// Creates every folder of `rel` (a checked, relative path) below `dest`. mkdir never follows a
+// symlink for the last component, and no symlinks can exist below dest because we never create one.
+void make_parents(const std::string& dest, const std::string& rel, const std::string& display) {
+    std::size_t pos = 0;
+    while ((pos = rel.find('/', pos)) != std::string::npos) {
+        std::string dir = dest + "/" + rel.substr(0, pos);
+        if (mkdir(dir.c_str(), 0700) != 0 && errno != EEXIST)
+            throw InputError(display + ": " + rel + ": cannot create folder: " + std::strerror(errno));
+        struct stat st{};
+        if (lstat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+            throw InputError(display + ": " + rel + ": a file and a folder have the same name");
+        ++pos;
+    }
+}
+
+}  // namespace
+
+std::string unsafe_entry_reason(const std::string& name) {
+    if (name.empty()) return "empty entry name";
+    if (name.find('\0') != std::string::npos) return "NUL in entry name";
+    if (name.find('\\') != std::string::npos) return "backslash in entry name (zip paths use '/')";
+    if (name.front() == '/') return "absolute path";
+    if (name.size() >= 2 && name[1] == ':') return "absolute path (drive letter)";
+    std::size_t start = 0;
+    while (start <= name.size()) {
+        std::size_t end = name.find('/', start);
+        if (end == std::string::npos) end = name.size();
+        std::string part = name.substr(start, end - start);
+        if (part == "..") return "path leaves the extraction folder (\"..\")";
+        start = end + 1;
+    }
+    return "";
+}
+
+std::vector<std::string> extract_zip(const std::string& zip_path, const std::string& dest, const std::string& display,
+                                     const ZipLimits& limits) {
+    int err = 0;
+    std::unique_ptr<zip_t, ZipClose> za(zip_open(zip_path.c_str(), ZIP_RDONLY, &err));
+    if (!za) {
+        zip_error_t ze;
+        zip_error_init_with_code(&ze, err);
+        std::string what = zip_error_strerror(&ze);
+        zip_error_fini(&ze);
+        struct stat st{};
+        if (stat(zip_path.c_str(), &st) != 0) what = "no such file";
+        throw InputError(display + ": not a readable zip archive: " + what);
+    }
+    zip_int64_t n = zip_get_num_entries(za.get(), 0);
+    if (n < 0) throw InputError(display + ": cannot read the zip directory");
+    if (static_cast<std::uint64_t>(n) > limits.max_entries)
+        throw InputError(display + ": " + std::to_string(n) + " entries, more than the limit of " +
+                         std::to_string(limits.max_entries));
+
+    // Check every entry before writing anything, so a hostile archive writes nothing at all.
+    for (zip_int64_t i = 0; i < n; ++i) {
+        const char* raw = zip_get_name(za.get(), static_cast<zip_uint64_t>(i), ZIP_FL_ENC_RAW);
+        std::string name = raw ? raw : "";
+        std::string why = unsafe_entry_reason(name);
+        if (!why.empty()) throw InputError(display + ": " + name + ": unsafe zip entry: " + why);
+        zip_uint8_t opsys = 0;
+        zip_uint32_t attr = 0;
+        if (zip_file_get_external_attributes(za.get(), static_cast<zip_uint64_t>(i), 0, &opsys, &attr) == 0 &&
+            opsys == ZIP_OPSYS_UNIX) {
+            mode_t mode = static_cast<mode_t>(attr >> 16);
+            if (S_ISLNK(mode)) throw InputError(display + ": " + name + ": unsafe zip entry: symbolic link");
+            if (mode != 0 && !S_ISREG(mode) && !S_ISDIR(mode))
+                throw InputError(display + ": " + name + ": unsafe zip entry: not a regular file or folder");
+        }
+        zip_stat_t st;
+        zip_stat_init(&st);
+        if (zip_stat_index(za.get(), static_cast<zip_uint64_t>(i), 0, &st) != 0)
+            throw InputError(display + ": " + name + ": cannot read zip entry header");
+        if ((st.valid & ZIP_STAT_ENCRYPTION_METHOD) && st.encryption_method != ZIP_EM_NONE)
+            throw InputError(display + ": " + name + ": encrypted zip entries are not allowed");
+        if ((st.valid & ZIP_STAT_COMP_METHOD) && st.comp_method != ZIP_CM_STORE && st.comp_method != ZIP_CM_DEFLATE)
+            throw InputError(display + ": " + name + ": compression method " + std::to_string(st.comp_method) +
+                             " not allowed (FMI/SSP allow only store and deflate)");
+    }
+
+    std::vector<std::string> names;
+    std::uint64_t total = 0;
+    std::vector<char> buf(1 << 16);
+    for (zip_int64_t i = 0; i < n; ++i) {
+        std::string name = zip_get_name(za.get(), static_cast<zip_uint64_t>(i), ZIP_FL_ENC_RAW);
+        names.push_back(name);
+        std::string rel = name;
+        bool is_dir = rel.back() == '/';
+        if (is_dir) rel.pop_back();
+        // "./a" and "a" are different entries but the same file; strip "." parts for the path only.
+        std::string clean;
+        std::size_t start = 0;
+        while (start <= rel.size()) {
+            std::size_t end = rel.find('/', start);
+            if (end == std::string::npos) end = rel.size();
+            std::string part = rel.substr(start, end - start);
+            if (!part.empty() && part != ".") clean += (clean.empty() ? "" : "/") + part;
+            start = end + 1;
+        }
+        if (clean.empty()) continue;
+        if (is_dir) {
+            make_parents(dest, clean + "/", display);
+            continue;
+        }
+        make_parents(dest, clean, display);
+        std::string out = dest + "/" + clean;
+        Fd fd{::open(out.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600)};
+        if (fd.fd < 0) {
+            if (errno == EEXIST) throw InputError(display + ": " + name + ": duplicate zip entry");
+            throw InputError(display + ": " + name + ": cannot write: " + std::strerror(errno));
+        }
+        std::unique_ptr<zip_file_t, ZipFileClose> zf(zip_fopen_index(za.get(), static_cast<zip_uint64_t>(i), 0));
+        if (!zf) throw InputError(display + ": " + name + ": cannot read entry: " + zip_strerror(za.get()));
+        for (;;) {
+            zip_int64_t got = zip_fread(zf.get(), buf.data(), buf.size());
+            if (got < 0)
+                throw InputError(display + ": " + name + ": corrupt entry: " + zip_file_strerror(zf.get()));
+            if (got == 0) break;
+            total += static_cast<std::uint64_t>(got);
+            if (total > limits.max_total_bytes)
+                throw InputError(display + ": " + name + ": archive expands to more than " +
+                                 std::to_string(limits.max_total_bytes) + " bytes (limit)");
+            const char* p = buf.data();
+            zip_int64_t left = got;
+            while (left > 0) {
+                ssize_t w = ::write(fd.fd, p, static_cast<std::size_t>(left));
+                if (w < 0) {
+                    if (errno == EINTR) continue;
+                    throw InputError(display + ": " + name + ": cannot write: " + std::strerror(errno));
+                }
+                p += w;
+                left -= w;
+            }
+        }
+    }
+    return names;
+}
+
+}  // namespace rotorsim::master

@@ -1,0 +1,75 @@
+# Tests of rotorsim-master: unit tests of the core library, and end-to-end tests that run the
+# built binary on FMUs the tests build themselves (plain C, not the project's export layer).
+
+# ---- test FMUs ------------------------------------------------------------------------------
+set(MASTER_TEST_FMU_DIR ${CMAKE_CURRENT_BINARY_DIR}/fmus)
+set(MASTER_TEST_FMUS)
+function(master_test_fmu name kind guid)
+  add_library(${name} MODULE fmus/test_fmu.c)
+  target_compile_definitions(${name} PRIVATE ${kind} "TEST_FMU_GUID=\"${guid}\"")
+  target_link_libraries(${name} PRIVATE rotorsim_fmi2_headers m)
+  # Only the 34 fmi2 functions leave the library (the header marks them default-visible).
+  set_target_properties(${name} PROPERTIES PREFIX "" SUFFIX ".so" C_VISIBILITY_PRESET hidden
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fmu_binaries)
+  target_link_options(${name} PRIVATE -Wl,--no-undefined)
+  set(stage ${CMAKE_CURRENT_BINARY_DIR}/fmu_staging/${name})
+  set(fmu ${MASTER_TEST_FMU_DIR}/${name}.fmu)
+  add_custom_command(OUTPUT ${fmu}
+    COMMAND ${CMAKE_COMMAND} -E rm -rf ${stage}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${stage}/binaries/linux64 ${stage}/resources ${MASTER_TEST_FMU_DIR}
+    COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/fmus/${name}.xml ${stage}/modelDescription.xml
+    COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:${name}> ${stage}/binaries/linux64/${name}.so
+    COMMAND ${CMAKE_COMMAND} -E touch ${stage}/resources/placeholder.txt
+    COMMAND ${CMAKE_COMMAND} -E rm -f ${fmu}
+    COMMAND ${CMAKE_COMMAND} -E chdir ${stage} ${CMAKE_COMMAND} -E tar cf ${fmu} --format=zip
+            modelDescription.xml binaries resources
+    DEPENDS ${name} ${CMAKE_CURRENT_SOURCE_DIR}/fmus/${name}.xml
+    COMMENT "Packaging test FMU ${name}.fmu"
+    VERBATIM)
+  add_custom_target(${name}_test_fmu DEPENDS ${fmu})
+  set(MASTER_TEST_FMUS ${MASTER_TEST_FMUS} ${name}_test_fmu PARENT_SCOPE)
+endfunction()
+master_test_fmu(Feedthrough TEST_FMU_FEEDTHROUGH "{8c4e810f-3df3-4a00-8276-176fa3c9f000}")
+master_test_fmu(Stairs TEST_FMU_STAIRS "{8c4e810f-3df3-4a00-8276-176fa3c9f001}")
+master_test_fmu(Failing TEST_FMU_FAILING "{8c4e810f-3df3-4a00-8276-176fa3c9f002}")
+# Feedthrough without fmi2CancelStep: the negative tests package it to check symbol resolution.
+add_library(NoCancelStep MODULE fmus/test_fmu.c)
+target_compile_definitions(NoCancelStep PRIVATE TEST_FMU_FEEDTHROUGH TEST_FMU_OMIT_CANCELSTEP
+  "TEST_FMU_GUID=\"{8c4e810f-3df3-4a00-8276-176fa3c9f000}\"")
+target_link_libraries(NoCancelStep PRIVATE rotorsim_fmi2_headers m)
+set_target_properties(NoCancelStep PROPERTIES PREFIX "" SUFFIX ".so" C_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fmu_binaries)
+add_custom_target(master_test_fmus DEPENDS ${MASTER_TEST_FMUS} NoCancelStep)
+set(MASTER_TEST_FMU_DIR ${MASTER_TEST_FMU_DIR} PARENT_SCOPE)
+
+set(MASTER_TEST_DEFS
+  ROTORSIM_MASTER_EXE="$<TARGET_FILE:rotorsim-master>"
+  MASTER_TEST_FMU_DIR="${MASTER_TEST_FMU_DIR}"
+  MASTER_TEST_SO_DIR="${CMAKE_CURRENT_BINARY_DIR}/fmu_binaries"
+  MASTER_TEST_SRC_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  MASTER_SCHEMA_DIR="${CMAKE_SOURCE_DIR}/master/schemas")
+
+# ---- unit tests of the core library -------------------------------------------------------
+add_executable(master_unit_tests
+  unit/lexical_test.cpp
+  unit/model_description_test.cpp
+  unit/zip_extract_test.cpp
+  unit/csv_test.cpp
+  unit/system_graph_test.cpp
+  test_support.cpp)
+target_link_libraries(master_unit_tests PRIVATE rotorsim_master_core PkgConfig::LIBZIP fmt::fmt GTest::gtest_main)
+target_compile_definitions(master_unit_tests PRIVATE ${MASTER_TEST_DEFS})
+add_dependencies(master_unit_tests master_test_fmus)
+gtest_discover_tests(master_unit_tests TEST_PREFIX "master.unit." DISCOVERY_TIMEOUT 60)
+
+# ---- end-to-end: the built rotorsim-master binary ------------------------------------------
+add_executable(master_cli_tests
+  cli/run_fmu_test.cpp
+  cli/negative_test.cpp
+  cli/ssp_test.cpp
+  cli/compare_test.cpp
+  test_support.cpp)
+target_link_libraries(master_cli_tests PRIVATE rotorsim_master_core PkgConfig::LIBZIP fmt::fmt GTest::gtest_main)
+target_compile_definitions(master_cli_tests PRIVATE ${MASTER_TEST_DEFS})
+add_dependencies(master_cli_tests rotorsim-master master_test_fmus)
+gtest_discover_tests(master_cli_tests TEST_PREFIX "master.cli." DISCOVERY_TIMEOUT 60)

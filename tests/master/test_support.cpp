@@ -1,0 +1,142 @@
+#include "test_support.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <zip.h>
+
+namespace fs = std::filesystem;
+
+namespace master_test {
+
+Sandbox::Sandbox() {
+    std::string base = (fs::temp_directory_path() / "rotorsim-master-test-XXXXXX").string();
+    if (!mkdtemp(base.data())) throw std::runtime_error("mkdtemp failed");
+    root = base;
+    tmp = root + "/tmp";
+    cwd = root + "/cwd";
+    files = root + "/files";
+    fs::create_directories(tmp);
+    fs::create_directories(cwd);
+    fs::create_directories(files);
+}
+
+Sandbox::~Sandbox() {
+    std::error_code ec;
+    fs::remove_all(root, ec);
+}
+
+std::vector<std::string> Sandbox::listing(const std::string& dir) {
+    std::vector<std::string> out;
+    for (auto it = fs::recursive_directory_iterator(dir); it != fs::recursive_directory_iterator(); ++it)
+        out.push_back(fs::relative(it->path(), dir).string());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+RunOutput run_master(const Sandbox& sb, const std::vector<std::string>& args) {
+    const std::string out_file = sb.root + "/stdout.txt", err_file = sb.root + "/stderr.txt";
+    pid_t pid = fork();
+    if (pid < 0) throw std::runtime_error("fork failed");
+    if (pid == 0) {
+        if (chdir(sb.cwd.c_str()) != 0) _exit(126);
+        setenv("TMPDIR", sb.tmp.c_str(), 1);
+        int o = open(out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+        int e = open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+        dup2(o, 1);
+        dup2(e, 2);
+        std::vector<char*> argv;
+        std::string exe = ROTORSIM_MASTER_EXE;
+        argv.push_back(exe.data());
+        std::vector<std::string> copy = args;
+        for (auto& a : copy) argv.push_back(a.data());
+        argv.push_back(nullptr);
+        execv(exe.c_str(), argv.data());
+        _exit(127);
+    }
+    int status = 0;
+    waitpid(pid, &status, 0);
+    RunOutput r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    r.out = read_text(out_file);
+    r.err = read_text(err_file);
+    fs::remove(out_file);
+    fs::remove(err_file);
+    return r;
+}
+
+void write_zip(const std::string& path, const std::vector<ZipEntry>& entries) {
+    int err = 0;
+    zip_t* z = zip_open(path.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &err);
+    if (!z) throw std::runtime_error("zip_open failed for " + path);
+    for (const auto& e : entries) {
+        // libzip copies the buffer only at zip_close; keep it alive with a heap copy it frees.
+        char* buf = static_cast<char*>(std::malloc(e.data.size() + 1));
+        std::copy(e.data.begin(), e.data.end(), buf);
+        zip_source_t* src = zip_source_buffer(z, buf, e.data.size(), 1);
+        zip_int64_t idx = zip_file_add(z, e.name.c_str(), src, ZIP_FL_ENC_RAW | ZIP_FL_OVERWRITE);
+        if (idx < 0) {
+            zip_source_free(src);
+            throw std::runtime_error("zip_file_add failed for " + e.name + ": " + zip_strerror(z));
+        }
+        mode_t mode = e.symlink ? (S_IFLNK | 0777) : (S_IFREG | 0644);
+        zip_file_set_external_attributes(z, static_cast<zip_uint64_t>(idx), 0, ZIP_OPSYS_UNIX,
+                                         static_cast<zip_uint32_t>(mode) << 16);
+    }
+    if (zip_close(z) != 0) throw std::runtime_error("zip_close failed for " + path);
+}
+
+std::string read_text(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+void write_text(const std::string& path, const std::string& text) {
+    fs::create_directories(fs::path(path).parent_path());
+    std::ofstream(path, std::ios::binary) << text;
+}
+
+std::string test_fmu(const std::string& name) { return std::string(MASTER_TEST_FMU_DIR) + "/" + name + ".fmu"; }
+std::string test_so(const std::string& name) { return std::string(MASTER_TEST_SO_DIR) + "/" + name + ".so"; }
+std::string test_xml(const std::string& name) {
+    return read_text(std::string(MASTER_TEST_SRC_DIR) + "/fmus/" + name + ".xml");
+}
+
+void write_fmu(const std::string& path, const std::string& xml, const std::string& so_from, const std::string& so_as) {
+    std::vector<ZipEntry> e{{"modelDescription.xml", xml, false}};
+    if (!so_from.empty()) e.push_back({"binaries/linux64/" + so_as + ".so", read_text(test_so(so_from)), false});
+    write_zip(path, e);
+}
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+    auto pos = s.find(from);
+    if (pos == std::string::npos) throw std::runtime_error("replace: \"" + from + "\" not found");
+    return s.replace(pos, from.size(), to);
+}
+
+std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
+    std::vector<std::vector<std::string>> rows;
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line)) {
+        std::vector<std::string> f;
+        std::string cell;
+        std::istringstream ls(line);
+        while (std::getline(ls, cell, ',')) f.push_back(cell);
+        if (!line.empty() && line.back() == ',') f.push_back("");
+        rows.push_back(f);
+    }
+    return rows;
+}
+
+}  // namespace master_test

@@ -1,0 +1,44 @@
+#pragma once
+// Helpers for the master tests: a sandbox (fresh TMPDIR and cwd for each run of the binary),
+// running rotorsim-master as a child process, and building (deliberately broken) zips with libzip.
+#include <string>
+#include <vector>
+
+namespace master_test {
+
+struct Sandbox {
+    Sandbox();
+    ~Sandbox();
+    std::string root, tmp, cwd, files;  // files: inputs the test prepares (outside cwd and tmp)
+    // Every path below `dir`, relative, sorted (to assert nothing was left or created).
+    static std::vector<std::string> listing(const std::string& dir);
+};
+
+struct RunOutput {
+    int code = -1;
+    std::string out, err;
+};
+
+// Runs the built rotorsim-master with `args`, cwd = sb.cwd and TMPDIR = sb.tmp.
+RunOutput run_master(const Sandbox& sb, const std::vector<std::string>& args);
+
+struct ZipEntry {
+    std::string name;
+    std::string data;
+    bool symlink = false;  // stored with Unix mode S_IFLNK, data = link target
+};
+void write_zip(const std::string& path, const std::vector<ZipEntry>& entries);
+
+std::string read_text(const std::string& path);
+void write_text(const std::string& path, const std::string& text);
+std::string test_fmu(const std::string& name);      // built .fmu
+std::string test_so(const std::string& name);       // its shared library
+std::string test_xml(const std::string& name);      // its modelDescription.xml text
+// An .fmu with `xml` as modelDescription.xml and the named test library as binaries/linux64/<so_as>.so.
+void write_fmu(const std::string& path, const std::string& xml, const std::string& so_from, const std::string& so_as);
+std::string replace(std::string s, const std::string& from, const std::string& to);
+
+// The CSV as rows of fields (simple: no quoted commas in numeric tests).
+std::vector<std::vector<std::string>> csv_rows(const std::string& text);
+
+}  // namespace master_test
