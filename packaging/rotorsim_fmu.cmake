@@ -14,6 +14,10 @@
 
 set(ROTORSIM_PACKAGING_DIR ${CMAKE_CURRENT_LIST_DIR})
 
+# The zip writer every FMU is packed with (packaging/fmu_zip.cpp).
+add_executable(rotorsim_fmu_zip ${ROTORSIM_PACKAGING_DIR}/fmu_zip.cpp)
+target_link_libraries(rotorsim_fmu_zip PRIVATE PkgConfig::LIBZIP)
+
 function(rotorsim_add_fmu)
   cmake_parse_arguments(FMU "" "NAME;XML;OUTPUT_DIR" "SOURCES;RESOURCES;DOCUMENTATION" ${ARGN})
   if(NOT FMU_NAME OR NOT FMU_SOURCES)
@@ -84,10 +88,8 @@ function(rotorsim_add_fmu)
     COMMAND ${CMAKE_COMMAND} -E copy ${xml} ${stage}/modelDescription.xml
     COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:${name}> ${stage}/binaries/linux64/${name}.so
     ${copy_cmds}
-    COMMAND ${CMAKE_COMMAND} -E rm -f ${fmu}
-    COMMAND ${CMAKE_COMMAND} -E chdir ${stage} ${CMAKE_COMMAND} -E tar cf ${fmu} --format=zip
-            modelDescription.xml binaries resources documentation
-    DEPENDS ${stamp} ${name} ${xml} ${FMU_RESOURCES} ${FMU_DOCUMENTATION}
+    COMMAND rotorsim_fmu_zip ${fmu} ${stage}
+    DEPENDS ${stamp} ${name} ${xml} ${FMU_RESOURCES} ${FMU_DOCUMENTATION} rotorsim_fmu_zip
     COMMENT "Packaging ${name}.fmu"
     VERBATIM)
   add_custom_target(${name}_fmu ALL DEPENDS ${fmu})

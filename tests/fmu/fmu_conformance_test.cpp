@@ -9,6 +9,8 @@
 #include <set>
 #include <sstream>
 
+#include <zip.h>
+
 #include "fmu_loader.hpp"
 
 using namespace rotorsim::test;
@@ -104,6 +106,35 @@ TEST_P(FmuConformance, archive_has_documentation_and_the_standard_layout) {
     EXPECT_TRUE(fs::exists(fmu->binary_path()));
     EXPECT_TRUE(fs::exists(fmu->directory() + "/documentation/index.html"));
     EXPECT_TRUE(fs::is_directory(fmu->directory() + "/resources"));
+}
+
+TEST_P(FmuConformance, archive_is_a_plain_zip_every_importer_can_read) {
+    // Facts note section 10: store or deflate only, no encryption, no links, forward slashes;
+    // and local headers consistent with the central directory (strict readers check that).
+    int err = 0;
+    zip_t* z = zip_open(GetParam().c_str(), ZIP_RDONLY | ZIP_CHECKCONS, &err);
+    ASSERT_NE(z, nullptr) << "libzip's consistency check failed, error " << err;
+    const zip_int64_t n = zip_get_num_entries(z, 0);
+    bool has_model_description = false;
+    for (zip_int64_t i = 0; i < n; ++i) {
+        zip_stat_t st;
+        ASSERT_EQ(zip_stat_index(z, i, 0, &st), 0);
+        const std::string name = st.name;
+        has_model_description = has_model_description || name == "modelDescription.xml";
+        EXPECT_TRUE(st.comp_method == ZIP_CM_STORE || st.comp_method == ZIP_CM_DEFLATE) << name;
+        EXPECT_EQ(st.encryption_method, ZIP_EM_NONE) << name;
+        EXPECT_EQ(name.find('\\'), std::string::npos) << name;
+        EXPECT_NE(name.front(), '/') << name;
+        EXPECT_EQ(name.find(".."), std::string::npos) << name;
+        zip_uint8_t opsys;
+        zip_uint32_t attributes;
+        ASSERT_EQ(zip_file_get_external_attributes(z, i, 0, &opsys, &attributes), 0);
+        if (opsys == ZIP_OPSYS_UNIX) {
+            EXPECT_NE((attributes >> 16) & 0170000, 0120000u) << name << " is a link";
+        }
+    }
+    EXPECT_TRUE(has_model_description);
+    zip_close(z);
 }
 
 TEST_P(FmuConformance, platform_and_version_strings) {
