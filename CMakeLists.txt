@@ -56,10 +56,12 @@ set(ROTORSIM_FMU_DIR ${CMAKE_BINARY_DIR}/fmus)
 file(MAKE_DIRECTORY ${ROTORSIM_FMU_DIR})
 
 include(packaging/rotorsim_fmu.cmake)
+include(packaging/rotorsim_ssp.cmake)
 
 add_subdirectory(src)
 add_subdirectory(fmu)
 add_subdirectory(master)
+add_subdirectory(scenarios)
 
 if(ROTORSIM_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,42 @@
+# Co-simulation regression and scenario tests, through the rotorsim-master binary.
+#
+# Every scenario packaged by rotorsim_add_ssp that has a stored reference
+# scenarios/reference/<name>.csv is run by the master and compared with it (`run --expect`).
+# Tolerances come from scenarios/reference/<name>.tolerance (one line "--rtol R --atol A"; lines
+# starting with # give the reason).
+get_property(product_fmus GLOBAL PROPERTY ROTORSIM_FMUS)
+set(fmu_targets)
+foreach(f ${product_fmus})
+  get_filename_component(n ${f} NAME_WE)
+  list(APPEND fmu_targets ${n}_fmu)
+endforeach()
+get_property(scenarios GLOBAL PROPERTY ROTORSIM_SCENARIOS)
+foreach(name ${scenarios})
+  set(reference ${CMAKE_SOURCE_DIR}/scenarios/reference/${name}.csv)
+  set(tolerance_file ${CMAKE_SOURCE_DIR}/scenarios/reference/${name}.tolerance)
+  if(EXISTS ${reference})
+    if(NOT EXISTS ${tolerance_file})
+      message(FATAL_ERROR "scenario ${name}: ${tolerance_file} must state the comparison tolerance")
+    endif()
+    file(STRINGS ${tolerance_file} tolerance_lines REGEX "^[^#]")
+    separate_arguments(tolerance UNIX_COMMAND "${tolerance_lines}")
+    add_test(NAME scenario.${name}.matches_reference
+      COMMAND $<TARGET_FILE:rotorsim-master> run ${ROTORSIM_SCENARIO_OUT}/${name}.ssp
+              --output ${CMAKE_CURRENT_BINARY_DIR}/${name}.csv --expect ${reference} ${tolerance})
+  endif()
+endforeach()
+
+file(GLOB scenario_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+if(scenario_test_sources)
+  add_executable(scenario_tests ${scenario_test_sources} ${CMAKE_SOURCE_DIR}/tests/fmu/fmu_loader.cpp)
+  target_include_directories(scenario_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/fmu)
+  target_link_libraries(scenario_tests PRIVATE rotorsim_modeldesc rotorsim_fmi2_headers PkgConfig::LIBZIP
+                        GTest::gtest_main ${CMAKE_DL_LIBS})
+  target_compile_definitions(scenario_tests PRIVATE
+    ROTORSIM_MASTER="$<TARGET_FILE:rotorsim-master>"
+    ROTORSIM_FMU_DIR="${ROTORSIM_FMU_DIR}"
+    ROTORSIM_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/scenarios"
+    ROTORSIM_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+  add_dependencies(scenario_tests rotorsim-master ${fmu_targets})
+  gtest_discover_tests(scenario_tests TEST_PREFIX "scenario." DISCOVERY_TIMEOUT 60)
+endif()
