@@ -322,7 +322,8 @@ ModelDescription parse_model_description(const std::string& xml_path, const std:
 
     // Outputs: exactly one Unknown per causality="output" variable (FMPy and fmusim insist).
     std::set<std::size_t> listed;
-    if (const xmlNode* outs = child(ms, "Outputs")) {
+    const xmlNode* outs = child(ms, "Outputs");
+    if (outs) {
         for (const xmlNode* u : children(outs, "Unknown")) {
             const std::string element = "ModelStructure/Outputs/Unknown";
             std::size_t idx = index_attr(ctx, u, n, element);
@@ -352,7 +353,7 @@ ModelDescription parse_model_description(const std::string& xml_path, const std:
     }
     for (std::size_t i = 0; i < n; ++i)
         if (md.variables[i].causality == "output" && !listed.count(i + 1))
-            ctx.fail(var_nodes[i], "ModelStructure/Outputs",
+            ctx.fail(outs ? outs : ms, "ModelStructure/Outputs",
                      "output \"" + md.variables[i].name + "\" (index " + std::to_string(i + 1) + ") is not listed");
 
     if (const xmlNode* ders = child(ms, "Derivatives")) {
