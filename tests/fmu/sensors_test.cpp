@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <vector>
 #include <string>
 
 #include "fmu_loader.hpp"
@@ -64,5 +65,53 @@ TEST(ActuatorsFmu, refuses_a_negative_delay_at_initialization_and_logs_why) {
     ASSERT_EQ(fmu.api().SetReal(c, &delay, 1, &bad), fmi2OK);
     EXPECT_EQ(initialize(fmu.api(), c, Experiment{}), fmi2Error);
     EXPECT_NE(fmu.log_text().find("ch4_delay"), std::string::npos) << fmu.log_text();
+    fmu.api().FreeInstance(c);
+}
+
+TEST(GpsFmu, delivers_fixes_every_fifth_of_a_second_75_ms_late_and_repeats_with_the_seed) {
+    LoadedFmu fmu(product_fmu("Gps.fmu"));
+    const auto& api = fmu.api();
+    const fmi2ValueReference in_pn = fmu.vr("true_position_n"), in_vn = fmu.vr("true_velocity_n");
+    const fmi2ValueReference out[2] = {fmu.vr("position_n"), fmu.vr("fix_time")};
+    const fmi2ValueReference count = fmu.vr("fix_count"), fresh = fmu.vr("new_fix");
+    const double sigma = 0.65 * 0.3048 / std::sqrt(2 * std::log(2.0));
+    std::vector<double> runs[2];
+    for (auto& series : runs) {
+        fmi2Component c = fmu.instantiate();
+        ASSERT_EQ(initialize(api, c, Experiment{0, 20, 0.025}), fmi2OK) << fmu.log_text();
+        int fixes = 0;
+        for (int k = 0; k < 800; ++k) {
+            const double t = k * 0.025, v = 10.0, p = v * t;
+            api.SetReal(c, &in_pn, 1, &p);
+            api.SetReal(c, &in_vn, 1, &v);
+            ASSERT_EQ(api.DoStep(c, t, 0.025, fmi2True), fmi2OK) << fmu.log_text();
+            fmi2Boolean is_new;
+            fmi2Integer n;
+            double y[2];
+            api.GetBoolean(c, &fresh, 1, &is_new);
+            api.GetInteger(c, &count, 1, &n);
+            api.GetReal(c, out, 2, y);
+            if (is_new) {
+                EXPECT_NEAR(y[1], 0.2 * fixes, 1e-9);
+                EXPECT_NEAR(t + 0.025 - y[1], 0.075, 1e-9);
+                // 5 sigma: a fix this far out has probability 6e-7.
+                EXPECT_LT(std::abs(y[0] - 10.0 * y[1]), 5 * sigma);
+                ++fixes;
+                series.push_back(y[0]);
+            }
+            EXPECT_EQ(n, fixes);
+        }
+        EXPECT_EQ(fixes, 100);
+        api.FreeInstance(c);
+    }
+    EXPECT_EQ(runs[0], runs[1]);
+}
+
+TEST(GpsFmu, refuses_a_step_that_would_misplace_a_delivery_and_says_why) {
+    LoadedFmu fmu(product_fmu("Gps.fmu"));
+    fmi2Component c = fmu.instantiate();
+    ASSERT_EQ(initialize(fmu.api(), c, Experiment{0, 1, 0.1}), fmi2OK);
+    EXPECT_EQ(fmu.api().DoStep(c, 0.0, 0.1, fmi2True), fmi2Error);  // delivery due at 0.075
+    EXPECT_NE(fmu.log_text().find("require_aligned_steps"), std::string::npos) << fmu.log_text();
     fmu.api().FreeInstance(c);
 }
