@@ -71,11 +71,11 @@ void Instance::fail(const std::string& call, const std::string& what) {
     throw SimulationError(fmt::format("{}: instance \"{}\": {}: {}", fmu_.display(), name_, call, what));
 }
 
-void Instance::check(fmi2Status s, const std::string& call) {
+void Instance::report(fmi2Status s, const std::string& call) {
     switch (s) {
     case fmi2OK:
-    case fmi2Warning:  // the FMU has logged why; the result is usable
-        return;
+    case fmi2Warning:  // never reached: check() accepts these (the FMU has logged why)
+        break;
     case fmi2Discard:
         fail(call, "returned fmi2Discard");
     case fmi2Error:
@@ -110,8 +110,12 @@ void Instance::exit_initialization() {
 }
 
 StepOutcome Instance::do_step(double t, double h) {
-    const std::string call = fmt::format("fmi2DoStep(t={}, h={})", t, h);
     fmi2Status s = api_.DoStep(c_, t, h, fmi2True);
+    if (s == fmi2OK || s == fmi2Warning) {  // the hot path: no message formatting
+        last_time_ = t + h;
+        return StepOutcome::Ok;
+    }
+    const std::string call = fmt::format("fmi2DoStep(t={}, h={})", t, h);
     if (s == fmi2Discard) {
         state_ = InstanceState::StepFailed;
         fmi2Boolean terminated = fmi2False;
@@ -126,9 +130,7 @@ StepOutcome Instance::do_step(double t, double h) {
         // grid there is nothing correct to do but stop.
         fail(call, "returned fmi2Discard without fmi2Terminated (fixed-step master cannot retry the step)");
     }
-    check(s, call);
-    last_time_ = t + h;
-    return StepOutcome::Ok;
+    report(s, call);
 }
 
 void Instance::terminate() {

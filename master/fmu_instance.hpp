@@ -55,7 +55,11 @@ public:
     const Fmu& fmu() const { return fmu_; }
 
 private:
-    void check(fmi2Status s, const std::string& call);
+    // Inline so the OK path costs a compare; `call` is a literal, turned into a string only on failure.
+    void check(fmi2Status s, const char* call) {
+        if (s != fmi2OK && s != fmi2Warning) report(s, call);
+    }
+    [[noreturn]] void report(fmi2Status s, const std::string& call);
     [[noreturn]] void fail(const std::string& call, const std::string& what);
 
     const Fmu& fmu_;

@@ -1,0 +1,22 @@
+# Benchmarks. `cmake --build <dir> --target bench` builds and runs every benchmark registered
+# with rotorsim_add_bench(<name> <sources...>); add yours below with one call (link what you need
+# with target_link_libraries(<name> ...) afterwards).
+add_custom_target(bench COMMENT "Running all benchmarks")
+
+function(rotorsim_add_bench name)
+  add_executable(${name} ${ARGN})
+  add_custom_target(run_${name} COMMAND $<TARGET_FILE:${name}> DEPENDS ${name}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} USES_TERMINAL
+    COMMENT "Running ${name}")
+  add_dependencies(bench run_${name})
+endfunction()
+
+# The master's per-step overhead against a bare loop over the same FMU's functions.
+rotorsim_add_bench(bench_master bench_master.cpp)
+target_link_libraries(bench_master PRIVATE rotorsim_master_core fmt::fmt)
+target_compile_definitions(bench_master PRIVATE
+  BENCH_TEST_FMU="${MASTER_TEST_FMU_DIR}/Feedthrough.fmu"
+  BENCH_SHIP_FMU="${ROTORSIM_FMU_DIR}/ShipMotion.fmu")
+if(TARGET master_test_fmus)
+  add_dependencies(bench_master master_test_fmus)
+endif()

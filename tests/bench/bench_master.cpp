@@ -1,0 +1,112 @@
+// Master overhead per communication step: the same FMU stepped (a) by a bare loop calling its C
+// functions directly (DoStep + one Get per type of all outputs, nothing else) and (b) by the
+// master's run loop (state-checked wrapper, buffers, grid, row formatting). Reports both per
+// step and their ratio, for the Feedthrough test FMU and, if it has been built, ShipMotion.fmu.
+// Usage: bench_master [extra.fmu ...]
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "master/cosim.hpp"
+#include "master/csv_writer.hpp"
+#include "master/fmu_instance.hpp"
+#include "master/scenario.hpp"
+#include "master/temp_dir.hpp"
+
+using namespace rotorsim::master;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+void quiet_logger(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...) {}
+
+// Bare loop: the least any importer must do per step for these outputs.
+double bare_ns_per_step(const Fmu& fmu, double t0, double h, std::size_t steps) {
+    const Fmi2Api& api = fmu.api();
+    const auto& md = fmu.md();
+    std::vector<fmi2ValueReference> vr[4];
+    for (const auto& od : md.outputs) {
+        const auto& v = md.variables[od.index - 1];
+        int k = v.type == "Real" ? 0 : v.type == "Boolean" ? 2 : v.type == "String" ? 3 : 1;
+        vr[k].push_back(v.value_reference);
+    }
+    std::vector<double> r(vr[0].size());
+    std::vector<int> i(vr[1].size()), b(vr[2].size());
+    std::vector<fmi2String> s(vr[3].size());
+    static const fmi2CallbackFunctions cb{quiet_logger, calloc, free, nullptr, nullptr};
+    fmi2Component c = api.Instantiate("bare", fmi2CoSimulation, md.guid.c_str(), fmu.resource_uri().c_str(), &cb,
+                                      fmi2False, fmi2False);
+    if (!c) throw std::runtime_error("bare: fmi2Instantiate failed");
+    api.SetupExperiment(c, fmi2False, 0, t0, fmi2True, t0 + h * static_cast<double>(steps));
+    api.EnterInitializationMode(c);
+    api.ExitInitializationMode(c);
+    auto start = Clock::now();
+    for (std::size_t k = 0; k < steps; ++k) {
+        double t = t0 + static_cast<double>(k) * h;
+        double tn = t0 + static_cast<double>(k + 1) * h;
+        if (api.DoStep(c, t, tn - t, fmi2True) > fmi2Warning) throw std::runtime_error("bare: fmi2DoStep failed");
+        if (!vr[0].empty()) api.GetReal(c, vr[0].data(), vr[0].size(), r.data());
+        if (!vr[1].empty()) api.GetInteger(c, vr[1].data(), vr[1].size(), i.data());
+        if (!vr[2].empty()) api.GetBoolean(c, vr[2].data(), vr[2].size(), b.data());
+        if (!vr[3].empty()) api.GetString(c, vr[3].data(), vr[3].size(), s.data());
+    }
+    double ns = std::chrono::duration<double, std::nano>(Clock::now() - start).count();
+    api.Terminate(c);
+    api.FreeInstance(c);
+    return ns / static_cast<double>(steps);
+}
+
+double master_ns_per_step(Scenario& s, double t0, double h, std::size_t steps, bool csv) {
+    RunOptions opt;
+    opt.start = t0;
+    opt.step = h;
+    opt.stop = t0 + h * static_cast<double>(steps);
+    CsvWriter w("/dev/null");
+    auto start = Clock::now();
+    run_scenario(s, opt, csv ? &w : nullptr);
+    double ns = std::chrono::duration<double, std::nano>(Clock::now() - start).count();
+    return ns / static_cast<double>(steps);
+}
+
+void bench(const std::string& path, std::size_t steps) {
+    if (!std::filesystem::exists(path)) {
+        std::printf("%-28s not built, skipped (%s)\n", std::filesystem::path(path).filename().c_str(), path.c_str());
+        return;
+    }
+    TempDir tmp;
+    Scenario s = load_fmu_scenario(path, tmp);
+    const auto& de = s.fmus[0]->md().default_experiment;
+    double t0 = de.start_time.value_or(0.0);
+    double h = de.step_size.value_or(1e-3);
+    // Warm-up, then best of three, so page faults and frequency ramps do not count.
+    bare_ns_per_step(*s.fmus[0], t0, h, steps / 10 + 1);
+    double bare = 1e300, master = 1e300, master_csv = 1e300;
+    for (int rep = 0; rep < 3; ++rep) {
+        bare = std::min(bare, bare_ns_per_step(*s.fmus[0], t0, h, steps));
+        master = std::min(master, master_ns_per_step(s, t0, h, steps, false));
+        master_csv = std::min(master_csv, master_ns_per_step(s, t0, h, steps, true));
+    }
+    std::printf("%-28s %8zu steps  bare %9.1f ns/step  master %9.1f ns/step (x%.2f, +%.1f ns)  "
+                "master+CSV %9.1f ns/step (x%.2f)\n",
+                std::filesystem::path(path).filename().c_str(), steps, bare, master, master / bare, master - bare,
+                master_csv, master_csv / bare);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        std::printf("rotorsim-master overhead per communication step (all outputs read every step)\n");
+        bench(BENCH_TEST_FMU, 200000);
+        bench(BENCH_SHIP_FMU, 20000);
+        for (int i = 1; i < argc; ++i) bench(argv[i], 20000);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "bench_master: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}
