@@ -115,3 +115,60 @@ TEST(GpsFmu, refuses_a_step_that_would_misplace_a_delivery_and_says_why) {
     EXPECT_NE(fmu.log_text().find("require_aligned_steps"), std::string::npos) << fmu.log_text();
     fmu.api().FreeInstance(c);
 }
+
+TEST(NavigationFmu, wired_to_gps_fmu_it_beats_the_raw_gps_and_counts_every_fix) {
+    LoadedFmu gps(product_fmu("Gps.fmu")), nav(product_fmu("Navigation.fmu"));
+    fmi2Component g = gps.instantiate("gps"), n = nav.instantiate("nav");
+    ASSERT_EQ(initialize(gps.api(), g, Experiment{0, 60, 0.025}), fmi2OK) << gps.log_text();
+    ASSERT_EQ(initialize(nav.api(), n, Experiment{0, 60, 0.025}), fmi2OK) << nav.log_text();
+    const char* ax[3] = {"_n", "_e", "_d"};
+    std::vector<fmi2ValueReference> g_in, g_out, n_in, n_out;
+    for (auto a : ax) g_in.push_back(gps.vr(std::string("true_position") + a));
+    for (auto a : ax) g_in.push_back(gps.vr(std::string("true_velocity") + a));
+    for (auto a : ax) g_out.push_back(gps.vr(std::string("position") + a));
+    for (auto a : ax) g_out.push_back(gps.vr(std::string("velocity") + a));
+    g_out.push_back(gps.vr("fix_time"));
+    for (auto a : ax) n_in.push_back(nav.vr(std::string("gps_position") + a));
+    for (auto a : ax) n_in.push_back(nav.vr(std::string("gps_velocity") + a));
+    n_in.push_back(nav.vr("gps_fix_time"));
+    for (auto a : ax) n_out.push_back(nav.vr(std::string("position") + a));
+    const fmi2ValueReference g_count = gps.vr("fix_count"), n_count = nav.vr("gps_fix_count"),
+                             used = nav.vr("fixes_used"), var_n = nav.vr("position_variance_n");
+    const double v[3] = {20.0, 5.0, -1.0}, h = 0.025;
+    double nav_ss = 0, gps_ss = 0;
+    int samples = 0;
+    for (int k = 0; k < 2400; ++k) {
+        const double t = k * h;
+        std::vector<double> gy(7), truth(6);
+        fmi2Integer count;
+        gps.api().GetReal(g, g_out.data(), g_out.size(), gy.data());
+        gps.api().GetInteger(g, &g_count, 1, &count);
+        nav.api().SetReal(n, n_in.data(), n_in.size(), gy.data());  // GPS outputs at t -> navigation
+        nav.api().SetInteger(n, &n_count, 1, &count);
+        for (int i = 0; i < 3; ++i) truth[i] = v[i] * t, truth[i + 3] = v[i];
+        gps.api().SetReal(g, g_in.data(), g_in.size(), truth.data());
+        ASSERT_EQ(gps.api().DoStep(g, t, h, fmi2True), fmi2OK) << gps.log_text();
+        ASSERT_EQ(nav.api().DoStep(n, t, h, fmi2True), fmi2OK) << nav.log_text();
+        if (t > 5) {
+            double est[3], fix[7];
+            nav.api().GetReal(n, n_out.data(), 3, est);
+            gps.api().GetReal(g, g_out.data(), 7, fix);
+            for (int i = 0; i < 3; ++i) {
+                nav_ss += std::pow(est[i] - v[i] * (t + h), 2);
+                gps_ss += std::pow(fix[i] - v[i] * fix[6], 2);
+            }
+            ++samples;
+        }
+    }
+    fmi2Integer fixes_used;
+    double variance;
+    nav.api().GetInteger(n, &used, 1, &fixes_used);
+    nav.api().GetReal(n, &var_n, 1, &variance);
+    EXPECT_EQ(fixes_used, 300);  // samples 0 .. 59.8 s; the last arrives at 59.875 s, used in the next step
+    EXPECT_GT(variance, 0.0);
+    EXPECT_LT(std::sqrt(nav_ss / samples), std::sqrt(gps_ss / samples));
+    std::printf("over the C ABI: filter RMS %.4f m, GPS RMS %.4f m\n", std::sqrt(nav_ss / (3 * samples)),
+                std::sqrt(gps_ss / (3 * samples)));
+    gps.api().FreeInstance(g);
+    nav.api().FreeInstance(n);
+}

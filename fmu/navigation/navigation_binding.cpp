@@ -1,0 +1,46 @@
+// Navigation.fmu: NavigationModel (GPS Kalman filter of the HIL paper). NED suffixes _n, _e, _d.
+#include <string>
+
+#include "export/fmu_definition.hpp"
+#include "sensors/navigation_model.hpp"
+
+namespace rotorsim::fmu {
+
+const FmuDefinition& fmu_definition() {
+    static const FmuDefinition definition{
+        "Navigation",
+        "{5a1d8c07-2e93-4f6b-9c40-b8e35d17a2f4}",
+        [](const std::string&) { return std::make_unique<sensors::NavigationModel>(); },
+        [](model::Model& base, VariableTable& t) {
+            auto& m = static_cast<sensors::NavigationModel&>(base);
+            using C = Causality;
+            using V = Variability;
+            t.real(1, "position_cep50", m.position_cep50, C::parameter, V::fixed);
+            t.real(2, "velocity_cep50", m.velocity_cep50, C::parameter, V::fixed);
+            t.real(3, "position_correlation_time", m.position_correlation_time, C::parameter, V::fixed);
+            t.real(4, "velocity_correlation_time", m.velocity_correlation_time, C::parameter, V::fixed);
+            t.real(5, "acceleration_psd", m.acceleration_psd, C::parameter, V::fixed);
+            t.real(6, "position_white_sigma", m.position_white_sigma, C::parameter, V::fixed);
+            t.real(7, "velocity_white_sigma", m.velocity_white_sigma, C::parameter, V::fixed);
+            const char* axis[3] = {"_n", "_e", "_d"};
+            for (unsigned i = 0; i < 3; ++i) {
+                t.real(10 + i, std::string("gps_position") + axis[i], m.gps_position[i], C::input);
+                t.real(13 + i, std::string("gps_velocity") + axis[i], m.gps_velocity[i], C::input);
+            }
+            t.real(16, "gps_fix_time", m.gps_fix_time, C::input);
+            t.integer(17, "gps_fix_count", m.gps_fix_count, C::input);
+            for (unsigned i = 0; i < 3; ++i) {
+                t.real(20 + i, std::string("position") + axis[i], m.position[i], C::output);
+                t.real(23 + i, std::string("velocity") + axis[i], m.velocity[i], C::output);
+                t.real(26 + i, std::string("position_variance") + axis[i], m.position_variance[i], C::output);
+                t.real(29 + i, std::string("velocity_variance") + axis[i], m.velocity_variance[i], C::output);
+                t.real(32 + i, std::string("position_velocity_covariance") + axis[i],
+                       m.position_velocity_covariance[i], C::output);
+            }
+            t.integer(35, "fixes_used", m.fixes_used, C::output);
+            t.boolean(36, "estimate_valid", m.estimate_valid, C::output);
+        }};
+    return definition;
+}
+
+}  // namespace rotorsim::fmu
