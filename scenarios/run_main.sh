@@ -9,6 +9,7 @@ cmake --build build -j"$(nproc)"
 mkdir -p results
 # Until the Puma, the pilot and the sensors land (issues 3-6), the main scenario is the frigate
 # alone: ShipMotion.fmu in sea state 4, stepped by the master and checked against its reference.
-build/bin/rotorsim-master run scenarios/ship_only.ssd --output results/ship_only.csv \
-  --expect scenarios/reference/ship_only.csv --rtol 1e-6 --atol 1e-9
+# The build packs the scenario and its FMU into build/scenarios/ship_only.ssp.
+build/bin/rotorsim-master run build/scenarios/ship_only.ssp --output results/ship_only.csv \
+  --expect scenarios/reference/ship_only.csv --rtol 1e-9 --atol 1e-9
 echo "results: results/ship_only.csv"
