@@ -291,61 +291,35 @@ fmi2Status Slave::check_settable(const Variable& v) {
                               to_string(v.variability) + ") cannot be set in state " + to_string(state_));
 }
 
-template <class Value, class Assign>
-static fmi2Status set_values(Slave& s, const fmi2ValueReference vr[], size_t n, const Value value[],
-                             const char* fn, Assign assign) {
-    if (n > 0 && (!vr || !value)) return s.log(fmi2Error, std::string(fn) + ": NULL array");
+template <class Value, class Store>
+fmi2Status Slave::set_typed(VarType type, const char* function, const fmi2ValueReference vr[], size_t n,
+                            const Value value[], Store store) {
+    if (n > 0 && (!vr || !value)) return log(fmi2Error, std::string(function) + ": NULL array");
     for (size_t i = 0; i < n; ++i) {
-        const fmi2Status st = assign(vr[i], value[i]);
-        if (st != fmi2OK) return st;
+        const Variable* v = lookup(type, vr[i], function);
+        if (!v || check_settable(*v) != fmi2OK) return fmi2Error;
+        // Non-finite Real inputs are accepted here and refused by the next fmi2DoStep, which
+        // names them: the importer may still overwrite them before stepping.
+        store(*v, value[i]);
+        if (v->causality != Causality::input && state_ != MachineState::stepComplete) needs_prepare_ = true;
     }
     return fmi2OK;
 }
 
 fmi2Status Slave::set_real(const fmi2ValueReference vr[], size_t n, const fmi2Real value[]) {
-    return set_values(*this, vr, n, value, "fmi2SetReal", [&](fmi2ValueReference r, fmi2Real x) {
-        const Variable* v = lookup(VarType::Real, r, "fmi2SetReal");
-        if (!v) return fmi2Error;
-        if (check_settable(*v) != fmi2OK) return fmi2Error;
-        // Non-finite inputs are accepted here and refused by the next fmi2DoStep, which names them:
-        // the importer may still overwrite them before stepping.
-        v->real() = x;
-        if (v->causality != Causality::input && state_ != MachineState::stepComplete) needs_prepare_ = true;
-        return fmi2OK;
-    });
+    return set_typed(VarType::Real, "fmi2SetReal", vr, n, value, [](const Variable& v, fmi2Real x) { v.real() = x; });
 }
-
 fmi2Status Slave::set_integer(const fmi2ValueReference vr[], size_t n, const fmi2Integer value[]) {
-    return set_values(*this, vr, n, value, "fmi2SetInteger", [&](fmi2ValueReference r, fmi2Integer x) {
-        const Variable* v = lookup(VarType::Integer, r, "fmi2SetInteger");
-        if (!v) return fmi2Error;
-        if (check_settable(*v) != fmi2OK) return fmi2Error;
-        v->integer() = x;
-        if (v->causality != Causality::input && state_ != MachineState::stepComplete) needs_prepare_ = true;
-        return fmi2OK;
-    });
+    return set_typed(VarType::Integer, "fmi2SetInteger", vr, n, value,
+                     [](const Variable& v, fmi2Integer x) { v.integer() = x; });
 }
-
 fmi2Status Slave::set_boolean(const fmi2ValueReference vr[], size_t n, const fmi2Boolean value[]) {
-    return set_values(*this, vr, n, value, "fmi2SetBoolean", [&](fmi2ValueReference r, fmi2Boolean x) {
-        const Variable* v = lookup(VarType::Boolean, r, "fmi2SetBoolean");
-        if (!v) return fmi2Error;
-        if (check_settable(*v) != fmi2OK) return fmi2Error;
-        v->boolean() = x != fmi2False;
-        if (v->causality != Causality::input && state_ != MachineState::stepComplete) needs_prepare_ = true;
-        return fmi2OK;
-    });
+    return set_typed(VarType::Boolean, "fmi2SetBoolean", vr, n, value,
+                     [](const Variable& v, fmi2Boolean x) { v.boolean() = x != fmi2False; });
 }
-
 fmi2Status Slave::set_string(const fmi2ValueReference vr[], size_t n, const fmi2String value[]) {
-    return set_values(*this, vr, n, value, "fmi2SetString", [&](fmi2ValueReference r, fmi2String x) {
-        const Variable* v = lookup(VarType::String, r, "fmi2SetString");
-        if (!v) return fmi2Error;
-        if (check_settable(*v) != fmi2OK) return fmi2Error;
-        v->string() = x ? x : "";
-        if (v->causality != Causality::input && state_ != MachineState::stepComplete) needs_prepare_ = true;
-        return fmi2OK;
-    });
+    return set_typed(VarType::String, "fmi2SetString", vr, n, value,
+                     [](const Variable& v, fmi2String x) { v.string() = x ? x : ""; });
 }
 
 // ---- step ----------------------------------------------------------------------------------
