@@ -33,6 +33,12 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 
+# toml++ (vehicle data files), used header-only so nothing of it is linked into an FMU.
+find_path(TOMLPLUSPLUS_INCLUDE_DIR toml++/toml.hpp REQUIRED)
+add_library(rotorsim_toml INTERFACE)
+target_include_directories(rotorsim_toml SYSTEM INTERFACE ${TOMLPLUSPLUS_INCLUDE_DIR})
+target_compile_definitions(rotorsim_toml INTERFACE TOML_HEADER_ONLY=1 TOML_EXCEPTIONS=1)
+
 # SUNDIALS: the FMUs link the static archives (an FMU must run where SUNDIALS is not installed);
 # Debian builds them position-independent, so they link into a shared object.
 find_library(SUNDIALS_CVODE_A NAMES libsundials_cvode.a REQUIRED)

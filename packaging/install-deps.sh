@@ -10,6 +10,7 @@ packages=(
   libxml2-dev libxml2-utils                 # modelDescription / SSP parsing, xmllint schema checks
   libzip-dev                                # FMU and SSP archives
   libcli11-dev libfmt-dev                   # command lines, formatting
+  libtomlplusplus-dev                       # vehicle data files (TOML), used header-only
   libgtest-dev libbenchmark-dev             # tests and benchmarks
   binutils                                  # nm / readelf checks of the FMU binaries
 )
