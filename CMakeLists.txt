@@ -34,7 +34,7 @@ find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 
 # toml++ (vehicle data files), used header-only so nothing of it is linked into an FMU.
-find_path(TOMLPLUSPLUS_INCLUDE_DIR toml++/toml.hpp REQUIRED)
+find_path(TOMLPLUSPLUS_INCLUDE_DIR toml++/toml.h REQUIRED)
 add_library(rotorsim_toml INTERFACE)
 target_include_directories(rotorsim_toml SYSTEM INTERFACE ${TOMLPLUSPLUS_INCLUDE_DIR})
 target_compile_definitions(rotorsim_toml INTERFACE TOML_HEADER_ONLY=1 TOML_EXCEPTIONS=1)
