@@ -1,0 +1,68 @@
+#include "vehicle/landing_gear.hpp"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "model/model.hpp"
+
+namespace rotorsim::vehicle {
+
+LandingGear::LandingGear(LandingGearParameters p) : p_(std::move(p)) {}
+
+void LandingGear::validate() const {
+    for (std::size_t i = 0; i < p_.points.size(); ++i) {
+        const auto& c = p_.points[i];
+        const std::string which = "landing gear point " + std::to_string(i + 1);
+        if (!(c.stiffness >= 0)) throw model::ModelError(which + ": stiffness must be >= 0");
+        if (!(c.damping >= 0)) throw model::ModelError(which + ": damping must be >= 0");
+        if (!(c.friction >= 0)) throw model::ModelError(which + ": friction coefficient must be >= 0");
+        if (!c.position.allFinite()) throw model::ModelError(which + ": position is not finite");
+    }
+    if (!(p_.friction_slip_speed > 0)) throw model::ModelError("landing gear: friction slip speed must be > 0");
+}
+
+ContactResult LandingGear::loads(const AirframePose& pose, const DeckState& deck) const {
+    ContactResult out;
+    out.min_height = std::numeric_limits<double>::infinity();
+    const Vec3 normal = deck.attitude.col(2);  // deck "down" axis in earth components
+    const Eigen::Matrix3d earth_to_body = pose.body_to_earth.transpose();
+    const Vec3 cg_velocity_earth = pose.body_to_earth * pose.velocity;
+    double lowest = std::numeric_limits<double>::infinity();
+    for (const auto& c : p_.points) {
+        const Vec3 arm_body = c.position - pose.cg;
+        const Vec3 point = pose.cg_position + pose.body_to_earth * arm_body;
+        const Vec3 point_velocity = cg_velocity_earth + pose.body_to_earth * pose.omega.cross(arm_body);
+        const Vec3 deck_velocity = deck.velocity + deck.angular_velocity.cross(point - deck.point);
+        const Vec3 relative = point_velocity - deck_velocity;
+        // Penetration below the deck plane (deck z is down) and its rate.
+        const double depth = normal.dot(point - deck.point);
+        const double depth_rate = normal.dot(relative);
+        const double height = -depth;
+        if (height < lowest) {
+            lowest = height;
+            out.closing_speed = depth_rate;
+        }
+        out.min_height = std::min(out.min_height, height);
+        if (depth <= 0) continue;
+        // Spring-damper that can push but never pull the airframe onto the deck.
+        const double normal_force = std::max(0.0, c.stiffness * depth + c.damping * depth_rate);
+        if (normal_force <= 0) continue;
+        Vec3 force_earth = -normal_force * normal;
+        const Vec3 slip = relative - depth_rate * normal;
+        const double slip_speed = slip.norm();
+        if (c.friction > 0 && slip_speed > 0) {
+            const double mu = c.friction * std::tanh(slip_speed / p_.friction_slip_speed);
+            force_earth -= mu * normal_force * slip / slip_speed;
+        }
+        const Vec3 force_body = earth_to_body * force_earth;
+        out.loads.force += force_body;
+        out.loads.moment += arm_body.cross(force_body);
+        out.total_normal_force += normal_force;
+        ++out.points_in_contact;
+    }
+    if (p_.points.empty()) out.min_height = 0;
+    return out;
+}
+
+}  // namespace rotorsim::vehicle
