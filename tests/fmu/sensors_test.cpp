@@ -172,3 +172,33 @@ TEST(NavigationFmu, wired_to_gps_fmu_it_beats_the_raw_gps_and_counts_every_fix) 
     gps.api().FreeInstance(g);
     nav.api().FreeInstance(n);
 }
+
+TEST(ImuFmu, stationary_unit_reads_minus_g_and_its_noise_matches_the_density) {
+    LoadedFmu fmu(product_fmu("Imu.fmu"));
+    const auto& api = fmu.api();
+    fmi2Component c = fmu.instantiate();
+    ASSERT_EQ(initialize(api, c, Experiment{0, 100, 0.005}), fmi2OK) << fmu.log_text();
+    const fmi2ValueReference fz = fmu.vr("specific_force_z"), az = fmu.vr("accel_z"), n = fmu.vr("sample_count");
+    const double g = -9.80665, h = 0.005;
+    double s = 0, ss = 0;
+    int samples = 0;
+    for (int k = 0; k < 20000; ++k) {  // 100 s
+        api.SetReal(c, &fz, 1, &g);
+        ASSERT_EQ(api.DoStep(c, k * h, h, fmi2True), fmi2OK) << fmu.log_text();
+        fmi2Integer count;
+        api.GetInteger(c, &n, 1, &count);
+        if (count != samples) {
+            double a;
+            api.GetReal(c, &az, 1, &a);
+            s += a, ss += a * a;
+            samples = count;
+        }
+    }
+    ASSERT_EQ(samples, 10000);  // 100 Hz
+    const double mean = s / samples, sd = std::sqrt(ss / samples - mean * mean);
+    // Mean: -g (1 + s) + b, within 5 sigma of bias (1 mg) and scale (1e-3 g) of the defaults.
+    EXPECT_NEAR(mean, g, 5 * (0.0098 + 9.80665e-3));
+    // White noise 1e-3 / sqrt(0.01) = 0.01 m/s^2 dominates the 100 s bias walk (1e-4 sqrt(100) = 1e-3).
+    EXPECT_NEAR(sd / 0.01, 1.0, 0.10);
+    api.FreeInstance(c);
+}
