@@ -1,0 +1,265 @@
+#include "rotor/main_rotor.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "model/model.hpp"
+#include "rotor/tip_path_plane.hpp"
+
+namespace rotorsim::rotor {
+
+namespace {
+constexpr double pi = std::numbers::pi;
+
+void require(bool ok, const char* field, const char* why) {
+    if (!ok) throw model::ModelError(std::string("MainRotorParameters.") + field + ": " + why);
+}
+}  // namespace
+
+MainRotor::MainRotor(const MainRotorParameters& p) : p_(p) {
+    require(p.rotation_sense == 1 || p.rotation_sense == -1, "rotation_sense", "must be +1 or -1");
+    require(p.blade_count >= 3 && p.blade_count <= kMaxBlades, "blade_count", "must be 3..8 (multiblade coordinates)");
+    require(p.radius > 0.0, "radius", "must be > 0");
+    require(p.rotor_speed > 0.0, "rotor_speed", "must be > 0 (the sense is rotation_sense)");
+    require(p.chord > 0.0, "chord", "must be > 0");
+    require(p.segment_count >= 1, "segment_count", "must be >= 1");
+    require(p.hinge_offset >= 0.0 && p.hinge_offset < p.radius, "hinge_offset", "must be in [0, R)");
+    require(p.root_cutout >= 0.0 && p.root_cutout < p.radius, "root_cutout", "must be in [0, R)");
+    require(p.flap_inertia > 0.0, "flap_inertia", "must be > 0");
+    require(p.flap_spring >= 0.0, "flap_spring", "must be >= 0");
+    require(std::fabs(p.delta3) < 0.5 * pi, "delta3", "must be within (-90, 90) deg");
+    require(p.section.blend_width >= 0.0, "section.blend_width", "must be >= 0");
+    require(p.inflow.apparent_mass_m11 > 0.0, "inflow.apparent_mass_m11", "must be > 0");
+    require(p.inflow.max_wake_skew > 0.0 && p.inflow.max_wake_skew < 0.5 * pi, "inflow.max_wake_skew",
+            "must be in (0, 90) deg");
+    require(p.inflow.model != InflowModel::quasi_dynamic_uniform || p.inflow.time_constant > 0.0,
+            "inflow.time_constant", "must be > 0");
+
+    const double cg = std::cos(p.shaft_tilt), sg = std::sin(p.shaft_tilt);
+    t_hb_ << cg, 0.0, sg, 0.0, 1.0, 0.0, -sg, 0.0, cg;
+
+    // Segments (§4.1): the aerodynamic root is max(r0, e) (no blade inboard of the hinge).
+    const int n = p.segment_count;
+    const double r0 = std::fmax(p.root_cutout, p.hinge_offset), R = p.radius;
+    std::vector<double> edge(static_cast<std::size_t>(n) + 1);
+    for (int j = 0; j <= n; ++j) {
+        edge[j] = p.distribution == SegmentDistribution::equal_annuli
+                      ? std::sqrt(r0 * r0 + j * (R * R - r0 * r0) / n)
+                      : r0 + j * (R - r0) / n;
+    }
+    edge[n] = R;
+    for (int j = 1; j <= n; ++j) {
+        const double r = 0.5 * (edge[j - 1] + edge[j]);
+        r_.push_back(r);
+        rb_.push_back(r - p.hinge_offset);
+        tw_.push_back(p.twist * r / R);
+        c_dr_.push_back(p.chord * (edge[j] - edge[j - 1]));
+    }
+    for (int k = 0; k < p.blade_count; ++k) {
+        const double a = 2.0 * pi * k / p.blade_count;
+        blade_s_[k] = std::sin(a);
+        blade_c_[k] = std::cos(a);
+    }
+    tan_d3_ = std::tan(p.delta3);
+    eps_beta_ = p.hinge_offset * p.flap_mass_moment / p.flap_inertia;
+}
+
+std::string_view MainRotor::state_name(std::size_t i) {
+    static constexpr std::string_view names[] = {"psi1",       "beta0",      "beta1s",     "beta1c",
+                                                 "beta0_dot",  "beta1s_dot", "beta1c_dot", "lambda0",
+                                                 "lambda1s",   "lambda1c"};
+    return i < 10 ? names[i] : std::string_view{};
+}
+
+void MainRotor::initial_state(std::span<double> x) const {
+    for (double& v : x) v = 0.0;
+    x[lambda0] = 0.05;
+}
+
+double MainRotor::solidity() const { return p_.blade_count * p_.chord / (pi * p_.radius); }
+double MainRotor::disc_area() const { return pi * p_.radius * p_.radius; }
+double MainRotor::lock_number(double density) const {
+    return density * p_.section.lift_slope * p_.chord * std::pow(p_.radius, 4) / p_.flap_inertia;
+}
+double MainRotor::flap_frequency_ratio_squared() const {
+    return 1.0 + eps_beta_ + p_.flap_spring / (p_.flap_inertia * p_.rotor_speed * p_.rotor_speed);
+}
+
+MainRotorLoads MainRotor::loads(std::span<const double> x, const MainRotorControls& u,
+                                const vehicle::AirframeState& air) const {
+    MainRotorLoads out;
+    const double s = p_.rotation_sense;
+    const double Om = p_.rotor_speed, R = p_.radius, e = p_.hinge_offset;
+    const int nb = p_.blade_count;
+    const std::size_t ns = r_.size();
+
+    // Hub kinematics (§4.2): hub velocity and body rates, hub axes, then mirrored into R.
+    const Eigen::Vector3d v_h = t_hb_ * vehicle::point_velocity(air, p_.hub_position);
+    const Eigen::Vector3d w_h = t_hb_ * air.omega;
+    const double uR = v_h.x(), vR = s * v_h.y(), wR = v_h.z();
+    const double pR = s * w_h.x(), qR = w_h.y(), rR = s * w_h.z();
+    out.omega_rotor = Eigen::Vector3d(pR, qR, rR);
+
+    const double b0 = x[beta0], b1s = x[beta1s], b1c = x[beta1c];
+    const double db0 = x[beta0_dot], db1s = x[beta1s_dot], db1c = x[beta1c_dot];
+    const bool harmonics = p_.inflow.model == InflowModel::pitt_peters_nonuniform;
+    const double l0 = x[lambda0], l1s = harmonics ? x[lambda1s] : 0.0, l1c = harmonics ? x[lambda1c] : 0.0;
+
+    const TipPathPlane tpp = tip_path_plane(b1s, b1c);
+    const double k1 = tpp.k.x(), k2 = tpp.k.y(), k3 = tpp.k.z();
+    const double omR = Om * R;
+    const double om_rel = Om - rR;  // Omega - r_R: blade speed about the shaft relative to inertial space (§4.2)
+    const double half_rho = 0.5 * air.density;
+    const bool mach = p_.section.mach_correction != MachCorrection::none;
+    const double inv_a = mach ? 1.0 / air.speed_of_sound : 0.0;
+
+    const double s1 = std::sin(x[psi1]), c1 = std::cos(x[psi1]);
+    double fx = 0, fy = 0, fz = 0, mx = 0, my = 0, mz = 0, hub_l = 0, hub_m = 0;
+    for (int k = 0; k < nb; ++k) {
+        const double sp = s1 * blade_c_[k] + c1 * blade_s_[k];
+        const double cp = c1 * blade_c_[k] - s1 * blade_s_[k];
+        const double beta = b0 + b1s * sp + b1c * cp;
+        const double beta_dot = db0 + (db1s - Om * b1c) * sp + (db1c + Om * b1s) * cp;
+        const double sb = std::sin(beta), cb = std::cos(beta);
+        const double pi_c = pR * cp - qR * sp, pi_s = pR * sp + qR * cp;
+        const double theta_k = u.theta0 + u.theta1s * sp + u.theta1c * cp - tan_d3_ * beta;
+
+        // Element velocities (§4.3), written as a + r_b b - v_i K so the segment loop is cheap.
+        const double at = uR * sp + vR * cp + om_rel * e;
+        const double bt = om_rel * cb + sb * pi_c;
+        const double kt = k1 * sp + k2 * cp;
+        const double ap = (uR * cp - vR * sp) * sb - wR * cb - e * cb * pi_s;
+        const double bp = beta_dot - pi_s;
+        const double kp = k3 * cb - k1 * sb * cp + k2 * sb * sp;
+        const double vi0 = omR * l0, vi1 = Om * (l1s * sp + l1c * cp);  // v_i = vi0 + r vi1
+
+        double s_fn = 0, s_ft = 0, s_rfn = 0, s_rft = 0;
+        for (std::size_t j = 0; j < ns; ++j) {
+            const double rb = rb_[j];
+            const double vi = vi0 + r_[j] * vi1;
+            const double ut = at + rb * bt - vi * kt;
+            const double up = ap + rb * bp + vi * kp;
+            const double phi = std::atan2(up, ut);
+            const double uu = std::sqrt(ut * ut + up * up);
+            const SectionCoefficients co = section_coefficients(p_.section, theta_k + tw_[j] - phi, uu * inv_a);
+            // dL = q C_l, dD = q C_d with q = rho/2 U^2 c dr; cos(phi) = U_T/U, sin(phi) = U_P/U (§4.6).
+            const double qu = half_rho * c_dr_[j] * uu;
+            const double fn = qu * (co.lift * ut - co.drag * up);
+            const double ft = -qu * (co.lift * up + co.drag * ut);
+            s_fn += fn;
+            s_ft += ft;
+            s_rfn += rb * fn;
+            s_rft += rb * ft;
+        }
+        // Blade sums: Delta F = f_n e_n + f_t e_t, moment rho x Delta F with rho = e e_0 + r_b e_r.
+        fx += sb * cp * s_fn + sp * s_ft;
+        fy += -sb * sp * s_fn + cp * s_ft;
+        fz += -cb * s_fn;
+        const double m_out = e * cb * s_fn + s_rfn;
+        mx += -sp * m_out + sb * cp * s_rft;
+        my += -cp * m_out - sb * sp * s_rft;
+        mz += -(e * s_ft + cb * s_rft);
+        out.flap_moment[k] = s_rfn;
+
+        // Transmitted hub moment (§4.9): spring plus offset-hinge shear.
+        const double spring = p_.flap_spring * (beta - p_.precone);
+        double hinge = spring;
+        if (e > 0.0) {
+            const double f_up = s_fn - p_.flap_mass_moment / p_.flap_inertia * (s_rfn - spring) +
+                                p_.flap_mass_moment * (1.0 + eps_beta_) * Om * Om * beta;
+            hinge += e * f_up;
+        }
+        hub_l -= hinge * sp;
+        hub_m -= hinge * cp;
+    }
+
+    const Eigen::Vector3d f_r(fx, fy, fz), ma_r(mx, my, mz);
+    out.force_rotor = f_r;
+    out.aero_moment_rotor = ma_r;
+    out.thrust = -fz;
+    out.torque = mz;
+    out.power = mz * Om;
+    const double c_ref = air.density * disc_area() * omR * omR;
+    out.ct = -tpp.k.dot(f_r) / c_ref;
+    out.cl = -tpp.i.dot(ma_r) / (c_ref * R);
+    out.cm = -tpp.j.dot(ma_r) / (c_ref * R);
+    out.mu = Eigen::Vector3d(tpp.i.dot(Eigen::Vector3d(uR, vR, wR)), tpp.j.dot(Eigen::Vector3d(uR, vR, wR)),
+                             tpp.k.dot(Eigen::Vector3d(uR, vR, wR))) / omR;
+    out.mass_flow = mass_flow(p_.inflow, l0, out.mu);
+    out.wake_skew = out.mass_flow.wake_skew;
+    out.wake_skew_clipped = out.mass_flow.wake_skew_clipped;
+
+    // Back to hub and body axes, then to the cg (§4.9).
+    const Eigen::Vector3d f_h(fx, s * fy, fz);
+    const Eigen::Vector3d m_h(s * hub_l, hub_m, s * mz);
+    out.hub_force_body = t_hb_.transpose() * f_h;
+    out.hub_moment_body = t_hb_.transpose() * m_h;
+    out.at_cg = vehicle::Loads::at(p_.hub_position, air.cg, out.hub_force_body, out.hub_moment_body);
+
+    out.tpp_tilt_forward = b1c;
+    out.tpp_tilt_starboard = -s * b1s;
+    out.lambda0 = l0;
+    out.lambda1s = l1s;
+    out.lambda1c = l1c;
+    out.lambda_starboard = s * l1s;
+    return out;
+}
+
+void MainRotor::state_derivatives(std::span<const double> x, const MainRotorLoads& l,
+                                  const Eigen::Vector3d& omega_dot_body, std::span<double> xdot) const {
+    const double s = p_.rotation_sense;
+    const double Om = p_.rotor_speed;
+    const int nb = p_.blade_count;
+    const Eigen::Vector3d wd_h = t_hb_ * omega_dot_body;
+    const double pdR = s * wd_h.x(), qdR = wd_h.y();
+    const double pR = l.omega_rotor.x(), qR = l.omega_rotor.y(), rR = l.omega_rotor.z();
+    const double om_rel = Om - rR;
+
+    const double b0 = x[beta0], b1s = x[beta1s], b1c = x[beta1c];
+    const double db0 = x[beta0_dot], db1s = x[beta1s_dot], db1c = x[beta1c_dot];
+    const double s1 = std::sin(x[psi1]), c1 = std::cos(x[psi1]);
+    const double inv_i = 1.0 / p_.flap_inertia;
+
+    double sum0 = 0, sum_s = 0, sum_c = 0;
+    for (int k = 0; k < nb; ++k) {
+        const double sp = s1 * blade_c_[k] + c1 * blade_s_[k];
+        const double cp = c1 * blade_c_[k] - s1 * blade_s_[k];
+        const double beta = b0 + b1s * sp + b1c * cp;
+        const double sb = std::sin(beta), cb = std::cos(beta);
+        const double pi_c = pR * cp - qR * sp, pi_s = pR * sp + qR * cp;
+        const double acc = pdR * sp + qdR * cp;
+        // (F1), §4.7.
+        const double g0 = acc + Om * pi_c + sb * cb * (pi_c * pi_c - om_rel * om_rel) +
+                          (cb * cb - sb * sb) * om_rel * pi_c;
+        double bdd = (l.flap_moment[k] - p_.flap_spring * (beta - p_.precone)) * inv_i + g0;
+        if (eps_beta_ != 0.0) {
+            const double ge = cb * (acc + (2.0 * Om - rR) * pi_c) - sb * (om_rel * om_rel + pi_s * pi_s);
+            bdd += eps_beta_ * ge;
+        }
+        sum0 += bdd;
+        sum_s += bdd * sp;
+        sum_c += bdd * cp;
+    }
+    // Multiblade projection (§4.8), psi_dot = +Omega.
+    xdot[psi1] = Om;
+    xdot[beta0] = db0;
+    xdot[beta1s] = db1s;
+    xdot[beta1c] = db1c;
+    xdot[beta0_dot] = sum0 / nb;
+    xdot[beta1s_dot] = 2.0 * sum_s / nb + 2.0 * Om * db1c + Om * Om * b1s;
+    xdot[beta1c_dot] = 2.0 * sum_c / nb - 2.0 * Om * db1s + Om * Om * b1c;
+
+    // Inflow (§5).
+    const bool harmonics = p_.inflow.model == InflowModel::pitt_peters_nonuniform;
+    const Eigen::Vector3d lam(x[lambda0], harmonics ? x[lambda1s] : 0.0, harmonics ? x[lambda1c] : 0.0);
+    Eigen::Vector3d lam_dot;
+    inflow_derivatives(p_.inflow, l.mass_flow, Om, lam, Eigen::Vector3d(l.ct, l.cl, l.cm), lam_dot);
+    xdot[lambda0] = lam_dot(0);
+    if (harmonics) {
+        xdot[lambda1s] = lam_dot(1);
+        xdot[lambda1c] = lam_dot(2);
+    }
+}
+
+}  // namespace rotorsim::rotor

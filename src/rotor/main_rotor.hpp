@@ -1,0 +1,98 @@
+#pragma once
+// Blade-element main rotor with multiblade flapping and Pitt-Peters inflow
+// (helicopter-model-spec.md §1.3-1.6, §2.2, §4, §5). Namespace rotorsim::rotor.
+//
+// Usage by the vehicle (one derivative evaluation, spec §2.2):
+//     MainRotor rotor(params);                       // validates, precomputes the segments
+//     // x_rotor = the rotor's slice of the vehicle state, rotor.state_count() doubles:
+//     //   [0] psi1  [1] beta0  [2] beta1s  [3] beta1c  [4] beta0_dot  [5] beta1s_dot  [6] beta1c_dot
+//     //   [7] lambda0  ([8] lambda1s  [9] lambda1c   only for InflowModel::pitt_peters_nonuniform)
+//     // all in the rotor frame R (§1.4), rad, rad/s; inflow non-dimensional (on Omega R).
+//     MainRotorLoads out = rotor.loads(x_rotor, controls, airframe_state);   // current states only
+//     total += out.at_cg;                           // + the other components, then the rigid body
+//     // ... rigid body gives the body angular acceleration omega_dot = (p_dot, q_dot, r_dot)
+//     rotor.state_derivatives(x_rotor, out, omega_dot, xdot_rotor);  // same x_rotor as loads()
+// Controls theta0, theta1s, theta1c are rad in the R frame (§1.4): theta1s > 0 tilts the disc back
+// for either sense; theta1c > 0 raises the psi = 90 deg (advancing) side.
+// No heap allocation after construction; loads() and state_derivatives() are const and reentrant.
+#include <array>
+#include <cstddef>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "rotor/main_rotor_parameters.hpp"
+#include "rotor/pitt_peters_inflow.hpp"
+#include "vehicle/airframe_loads.hpp"
+
+namespace rotorsim::rotor {
+
+inline constexpr int kMaxBlades = 8;
+
+struct MainRotorControls {
+    double theta0 = 0.0;   // collective, rad (pitch extrapolated to r = 0, §4.4)
+    double theta1s = 0.0;  // R frame, rad
+    double theta1c = 0.0;  // R frame, rad
+};
+
+struct MainRotorLoads {
+    vehicle::Loads at_cg;                      // hub force and moment transferred to the cg, body axes (§4.9)
+    Eigen::Vector3d hub_force_body{0, 0, 0};   // F_B
+    Eigen::Vector3d hub_moment_body{0, 0, 0};  // moment about the hub centre, body axes
+    Eigen::Vector3d force_rotor{0, 0, 0};      // F_R, aerodynamic force on the rotor, R frame
+    Eigen::Vector3d aero_moment_rotor{0, 0, 0};  // M^a_R about the hub centre (inflow forcing), R frame
+    double thrust = 0.0;   // T = -F_R,z (hub axes), N
+    double torque = 0.0;   // Q = M^a_R,z, N m, > 0 absorbs power
+    double power = 0.0;    // P = Q Omega, W
+    double ct = 0.0, cl = 0.0, cm = 0.0;  // TPP forcing coefficients (§5.2)
+    Eigen::Vector3d mu{0, 0, 0};           // TPP advance ratios (mu_x, mu_y, mu_z)
+    double tpp_tilt_forward = 0.0;         // disc tilt forward relative to the shaft = beta1c, rad
+    double tpp_tilt_starboard = 0.0;       // disc tilt to starboard = -s beta1s, rad (§1.4)
+    double lambda0 = 0.0, lambda1s = 0.0, lambda1c = 0.0;  // R frame
+    double lambda_starboard = 0.0;         // s lambda1s: > 0 more inflow on the starboard side
+    double wake_skew = 0.0;                // chi, rad (after the clip)
+    bool wake_skew_clipped = false;        // chi > chi_max: Pitt-Peters outside its range (CHOICE 13)
+    // Carried from loads() to state_derivatives() (valid for the same state vector only):
+    std::array<double, kMaxBlades> flap_moment{};  // M_a,k, aerodynamic flap moment about each hinge
+    Eigen::Vector3d omega_rotor{0, 0, 0};          // (p_R, q_R, r_R)
+    MassFlow mass_flow{};
+};
+
+class MainRotor {
+public:
+    enum StateIndex : std::size_t {
+        psi1 = 0, beta0, beta1s, beta1c, beta0_dot, beta1s_dot, beta1c_dot, lambda0, lambda1s, lambda1c
+    };
+
+    explicit MainRotor(const MainRotorParameters& p);
+
+    const MainRotorParameters& parameters() const { return p_; }
+    std::size_t state_count() const { return 7 + static_cast<std::size_t>(inflow_state_count(p_.inflow.model)); }
+    static std::string_view state_name(std::size_t i);
+    // psi1 = 0, flap 0, lambda0 = 0.05 (nu0 > 0 guard), harmonics 0.
+    void initial_state(std::span<double> x) const;
+
+    MainRotorLoads loads(std::span<const double> x, const MainRotorControls& u,
+                         const vehicle::AirframeState& air) const;
+    // omega_dot_body = (p_dot, q_dot, r_dot) in body axes from the rigid body (r_dot is not used, §4.7).
+    void state_derivatives(std::span<const double> x, const MainRotorLoads& l,
+                           const Eigen::Vector3d& omega_dot_body, std::span<double> xdot) const;
+
+    // Derived constants (§4.10).
+    double solidity() const;                      // N_b c/(pi R)
+    double disc_area() const;                     // pi R^2
+    double lock_number(double density) const;     // rho a0 c R^4 / I_beta
+    double flap_frequency_ratio_squared() const;  // lambda_beta^2 = 1 + eps_beta + K_beta/(I_beta Omega^2)
+    const std::vector<double>& segment_stations() const { return r_; }  // control points r_j, m
+
+private:
+    MainRotorParameters p_;
+    Eigen::Matrix3d t_hb_;            // a_H = T_HB a_B
+    std::vector<double> r_, rb_, tw_, c_dr_;  // station, r - e, twist pitch, c dr (per segment)
+    std::array<double, kMaxBlades> blade_s_{}, blade_c_{};  // sin, cos of 2 pi (k-1)/N_b
+    double tan_d3_ = 0.0, eps_beta_ = 0.0;
+};
+
+}  // namespace rotorsim::rotor

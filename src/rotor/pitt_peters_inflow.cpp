@@ -1,0 +1,65 @@
+#include "rotor/pitt_peters_inflow.hpp"
+
+#include <cmath>
+
+namespace rotorsim::rotor {
+
+MassFlow mass_flow(const InflowParameters& p, double lambda0, const Eigen::Vector3d& mu) {
+    MassFlow f;
+    const double mu_ar2 = mu.x() * mu.x() + mu.y() * mu.y();
+    const double mu_ar = std::sqrt(mu_ar2);
+    f.mu_ir = lambda0 - mu.z();
+    f.nu0 = std::fmax(std::sqrt(mu_ar2 + f.mu_ir * f.mu_ir), p.min_mass_flow);
+    f.nu1 = (mu_ar2 + f.mu_ir * (f.mu_ir + lambda0)) / f.nu0;
+    const double chi = std::atan2(mu_ar, f.mu_ir);
+    f.wake_skew_clipped = chi > p.max_wake_skew;
+    f.wake_skew = f.wake_skew_clipped ? p.max_wake_skew : chi;
+    f.sideslip = mu_ar > 0.0 ? std::atan2(mu.y(), mu.x()) : 0.0;
+    return f;
+}
+
+Eigen::Matrix3d pitt_peters_gain_matrix(const MassFlow& f) {
+    const double zeta = std::tan(0.5 * f.wake_skew);
+    const double k = 15.0 * std::numbers::pi / 64.0 * zeta;
+    Eigen::Matrix3d l;
+    l << 0.5, 0.0, -k,
+         0.0, 2.0 * (1.0 + zeta * zeta), 0.0,
+         k, 0.0, 2.0 * (1.0 - zeta * zeta);
+    const double cl = std::cos(f.sideslip), sl = std::sin(f.sideslip);
+    Eigen::Matrix3d t;
+    t << 1.0, 0.0, 0.0,
+         0.0, cl, sl,
+         0.0, -sl, cl;
+    return t.transpose() * l * t;
+}
+
+void inflow_derivatives(const InflowParameters& p, const MassFlow& f, double omega,
+                        const Eigen::Vector3d& lambda, const Eigen::Vector3d& forcing,
+                        Eigen::Vector3d& lambda_dot) {
+    lambda_dot.setZero();
+    switch (p.model) {
+        case InflowModel::pitt_peters_nonuniform: {
+            const Eigen::Matrix3d l_inv = pitt_peters_gain_matrix(f).inverse();
+            Eigen::Vector3d v = l_inv * lambda;
+            v(0) *= f.nu0;
+            v(1) *= f.nu1;
+            v(2) *= f.nu1;
+            const double m_harm = 16.0 / (45.0 * std::numbers::pi);
+            const Eigen::Vector3d r = forcing - v;
+            lambda_dot = omega * Eigen::Vector3d(r(0) / p.apparent_mass_m11, r(1) / m_harm, r(2) / m_harm);
+            break;
+        }
+        case InflowModel::pitt_peters_uniform:
+            lambda_dot(0) = omega * (forcing(0) - 2.0 * f.nu0 * lambda(0)) / p.apparent_mass_m11;
+            break;
+        case InflowModel::quasi_dynamic_uniform: {
+            const double c_gl = 2.0 * lambda(0) * f.nu0;
+            // G = 2 nu0 + 2 lambda0 mu_ir / nu0 (> 0 whenever mu_ir > 0); guarded like nu0.
+            const double g = std::fmax(2.0 * f.nu0 + 2.0 * lambda(0) * f.mu_ir / f.nu0, 2.0 * p.min_mass_flow);
+            lambda_dot(0) = (forcing(0) - c_gl) / (p.time_constant * g);
+            break;
+        }
+    }
+}
+
+}  // namespace rotorsim::rotor

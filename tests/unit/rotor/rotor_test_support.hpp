@@ -1,0 +1,159 @@
+#pragma once
+// Shared by the rotor unit tests: the §11 main-rotor parameter sets, and a rig that holds one rotor
+// on a fixed hub (no airframe: the body rates, their derivatives and the air velocity are imposed)
+// and integrates its states with fixed-step RK4.
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "rotor/main_rotor.hpp"
+
+namespace rotor_test {
+
+using rotorsim::rotor::InflowModel;
+using rotorsim::rotor::MainRotor;
+using rotorsim::rotor::MainRotorControls;
+using rotorsim::rotor::MainRotorLoads;
+using rotorsim::rotor::MainRotorParameters;
+using Vec3 = Eigen::Vector3d;
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kDeg = kPi / 180.0;
+constexpr double kG0 = 9.80665;
+
+// §11, Puma SA330 (clockwise, s = -1), centre-spring rotor.
+inline MainRotorParameters puma_rotor(InflowModel m = InflowModel::pitt_peters_uniform) {
+    MainRotorParameters p;
+    p.rotation_sense = -1;
+    p.blade_count = 4;
+    p.radius = 7.5;
+    p.rotor_speed = 27.0;
+    p.chord = 0.5401;
+    p.section.lift_slope = 5.73;
+    p.twist = -0.14;
+    p.flap_inertia = 1280.0;
+    p.flap_spring = 48149.0;
+    p.precone = 0.0;
+    p.shaft_tilt = 5.0 * kDeg;
+    p.hub_position = Vec3(-0.0375, 0.0, -2.157);
+    p.inflow.model = m;
+    p.inflow.time_constant = 0.14;
+    return p;
+}
+
+// §11, Bo105 (counter-clockwise, s = +1).
+inline MainRotorParameters bo105_rotor(InflowModel m = InflowModel::pitt_peters_uniform) {
+    MainRotorParameters p;
+    p.rotation_sense = +1;
+    p.blade_count = 4;
+    p.radius = 4.91;
+    p.rotor_speed = 44.4;
+    p.chord = 0.27;
+    p.section.lift_slope = 6.113;
+    p.twist = -0.14;
+    p.flap_inertia = 231.7;
+    p.flap_spring = 113330.0;
+    p.precone = 2.0 * kDeg;
+    p.shaft_tilt = 3.0 * kDeg;
+    p.hub_position = Vec3(-0.0803, 0.0, -1.48);
+    p.inflow.model = m;
+    p.inflow.time_constant = 0.10;
+    return p;
+}
+
+// The "rotor alone, shaft vertical" configuration of the §4.10 (P) tables.
+inline MainRotorParameters shaft_vertical(MainRotorParameters p) {
+    p.shaft_tilt = 0.0;
+    return p;
+}
+
+struct Averages {
+    std::vector<double> x;  // states averaged over the last revolution (psi1 excluded: last value)
+    double thrust = 0, power = 0, ct = 0, cl = 0, cm = 0;
+    Vec3 force{0, 0, 0}, moment{0, 0, 0};  // at the cg, body axes
+};
+
+struct RotorRig {
+    MainRotor rotor;
+    rotorsim::vehicle::AirframeState air{};
+    MainRotorControls u{};
+    Vec3 omega_dot{0, 0, 0};
+    bool freeze_flap = false;    // flap states held (derivatives zeroed)
+    bool freeze_inflow = false;  // inflow states held
+
+    explicit RotorRig(const MainRotorParameters& p) : rotor(p) {}
+
+    std::vector<double> initial() const {
+        std::vector<double> x(rotor.state_count());
+        rotor.initial_state(x);
+        return x;
+    }
+    MainRotorLoads loads(const std::vector<double>& x) const { return rotor.loads(x, u, air); }
+    void derivatives(const std::vector<double>& x, std::vector<double>& xd) const {
+        const MainRotorLoads l = rotor.loads(x, u, air);
+        rotor.state_derivatives(x, l, omega_dot, xd);
+        if (freeze_flap)
+            for (std::size_t i = MainRotor::beta0; i <= MainRotor::beta1c_dot; ++i) xd[i] = 0.0;
+        if (freeze_inflow)
+            for (std::size_t i = MainRotor::lambda0; i < xd.size(); ++i) xd[i] = 0.0;
+    }
+    void rk4_step(std::vector<double>& x, double dt) const {
+        const std::size_t n = x.size();
+        std::vector<double> k1(n), k2(n), k3(n), k4(n), y(n);
+        derivatives(x, k1);
+        for (std::size_t i = 0; i < n; ++i) y[i] = x[i] + 0.5 * dt * k1[i];
+        derivatives(y, k2);
+        for (std::size_t i = 0; i < n; ++i) y[i] = x[i] + 0.5 * dt * k2[i];
+        derivatives(y, k3);
+        for (std::size_t i = 0; i < n; ++i) y[i] = x[i] + dt * k3[i];
+        derivatives(y, k4);
+        for (std::size_t i = 0; i < n; ++i) x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    }
+    double revolution() const { return 2.0 * kPi / rotor.parameters().rotor_speed; }
+    // 200 steps per revolution (the FMU's real-time step).
+    double step() const { return revolution() / 200.0; }
+
+    // Integrate for `duration` seconds, then one more revolution, averaging over it.
+    Averages settle(std::vector<double>& x, double duration) const {
+        const double dt = step();
+        const int n = static_cast<int>(std::lround(duration / dt));
+        for (int i = 0; i < n; ++i) rk4_step(x, dt);
+        Averages a;
+        a.x.assign(x.size(), 0.0);
+        const int m = 200;
+        for (int i = 0; i < m; ++i) {
+            rk4_step(x, dt);
+            const MainRotorLoads l = loads(x);
+            for (std::size_t k = 0; k < x.size(); ++k) a.x[k] += x[k] / m;
+            a.thrust += l.thrust / m;
+            a.power += l.power / m;
+            a.ct += l.ct / m;
+            a.cl += l.cl / m;
+            a.cm += l.cm / m;
+            a.force += l.at_cg.force / m;
+            a.moment += l.at_cg.moment / m;
+        }
+        a.x[MainRotor::psi1] = x[MainRotor::psi1];
+        return a;
+    }
+};
+
+// Collective for a given steady thrust (secant on the settled thrust), hub fixed, zero airspeed.
+inline double hover_collective(RotorRig& rig, double thrust, std::vector<double>& x, double theta_guess) {
+    double t0 = theta_guess, t1 = theta_guess + 0.5 * kDeg;
+    rig.u.theta0 = t0;
+    double f0 = rig.settle(x, 2.0).thrust - thrust;
+    for (int it = 0; it < 30; ++it) {
+        rig.u.theta0 = t1;
+        const double f1 = rig.settle(x, 1.5).thrust - thrust;
+        if (std::fabs(f1) < 1e-7 * thrust) break;
+        const double t2 = t1 - f1 * (t1 - t0) / (f1 - f0);
+        t0 = t1;
+        f0 = f1;
+        t1 = t2;
+    }
+    rig.u.theta0 = t1;
+    return t1;
+}
+
+}  // namespace rotor_test
