@@ -1,6 +1,6 @@
 #include "vehicle/rigid_body.hpp"
 
-#include <stdexcept>
+#include "model/model.hpp"
 
 namespace rotorsim::vehicle {
 
@@ -13,17 +13,17 @@ Eigen::Matrix3d inertia_tensor(const MassProperties& m) {
 }
 
 RigidBody::RigidBody(const MassProperties& m, double gravity, double k_n) : m_(m), g_(gravity), k_n_(k_n) {
-    if (!(m.mass > 0.0)) throw std::invalid_argument("RigidBody: mass must be > 0");
+    if (!(m.mass > 0.0)) throw model::ModelError("RigidBody: mass must be > 0");
     if (!(m.Ixx > 0.0 && m.Iyy > 0.0 && m.Izz > 0.0))
-        throw std::invalid_argument("RigidBody: Ixx, Iyy, Izz must be > 0");
+        throw model::ModelError("RigidBody: Ixx, Iyy, Izz must be > 0");
     const double delta = m.Ixx * m.Izz - m.Ixz * m.Ixz;
-    if (!(delta > 0.0)) throw std::invalid_argument("RigidBody: Ixx*Izz - Ixz^2 must be > 0");
+    if (!(delta > 0.0)) throw model::ModelError("RigidBody: Ixx*Izz - Ixz^2 must be > 0");
     // Principal moments of a real body satisfy the triangle inequalities; with I_xz the x-z block is
     // checked through its eigenvalues.
     const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia_tensor(m)).eigenvalues();
     const double tol = 1e-9 * ev.sum();
     if (ev[0] + ev[1] < ev[2] - tol || ev[1] + ev[2] < ev[0] - tol || ev[0] + ev[2] < ev[1] - tol)
-        throw std::invalid_argument("RigidBody: principal inertias violate the triangle inequality");
+        throw model::ModelError("RigidBody: principal inertias violate the triangle inequality");
     inv_delta_ = 1.0 / delta;
 }
 

@@ -51,7 +51,7 @@ public:
     static constexpr std::size_t kX = 10, kY = 11, kZ = 12;
     static constexpr std::size_t state_size = 13;
 
-    // Throws std::invalid_argument for m <= 0, any I <= 0, Ixx Izz - Ixz^2 <= 0, or inertias that
+    // Throws model::ModelError for m <= 0, any I <= 0, Ixx Izz - Ixz^2 <= 0, or inertias that
     // violate the triangle inequalities of a physical body.
     explicit RigidBody(const MassProperties& m, double gravity = math::g0, double k_n = 1.0);
 

@@ -6,7 +6,7 @@
 #include <numbers>
 #include <random>
 #include <span>
-#include <stdexcept>
+#include "model/model.hpp"
 
 #include "math/atmosphere.hpp"
 #include "math/quaternion.hpp"
@@ -150,9 +150,9 @@ TEST(RigidBody, position_rate_is_earth_velocity_and_wind_changes_only_air_veloci
 }
 
 TEST(RigidBody, rejects_non_physical_mass_properties) {
-    EXPECT_THROW(RigidBody(MassProperties{0.0, 1, 1, 1, 0}), std::invalid_argument);
-    EXPECT_THROW(RigidBody(MassProperties{1.0, 1, -1, 1, 0}), std::invalid_argument);
-    EXPECT_THROW(RigidBody(MassProperties{1.0, 1, 1, 1, 1.5}), std::invalid_argument);    // Delta < 0
-    EXPECT_THROW(RigidBody(MassProperties{1.0, 1, 5, 1, 0}), std::invalid_argument);      // triangle
+    EXPECT_THROW(RigidBody(MassProperties{0.0, 1, 1, 1, 0}), rotorsim::model::ModelError);
+    EXPECT_THROW(RigidBody(MassProperties{1.0, 1, -1, 1, 0}), rotorsim::model::ModelError);
+    EXPECT_THROW(RigidBody(MassProperties{1.0, 1, 1, 1, 1.5}), rotorsim::model::ModelError);    // Delta < 0
+    EXPECT_THROW(RigidBody(MassProperties{1.0, 1, 5, 1, 0}), rotorsim::model::ModelError);      // triangle
     EXPECT_NO_THROW(RigidBody{kPuma});
 }
