@@ -7,3 +7,16 @@ target_include_directories(rotorsim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rotorsim PUBLIC Eigen3::Eigen rotorsim_sundials rotorsim_toml)
 # Linked into FMUs: keep every symbol hidden so only fmi2* leave a .so.
 set_target_properties(rotorsim PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+# The vehicle data files (src/vehicle/data/*.toml) are compiled into the library, so a model's
+# defaults (and an FMU's start values) do not depend on finding a file at run time; FMUs also
+# ship them in resources/ for users to read or override.
+file(GLOB ROTORSIM_VEHICLE_DATA CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vehicle/data/*.toml)
+set(ROTORSIM_BUILTIN_DATA_CPP ${CMAKE_BINARY_DIR}/generated/builtin_vehicle_data.cpp)
+add_custom_command(OUTPUT ${ROTORSIM_BUILTIN_DATA_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${ROTORSIM_BUILTIN_DATA_CPP} "-DINPUTS=${ROTORSIM_VEHICLE_DATA}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/vehicle/embed_vehicle_data.cmake
+  DEPENDS ${ROTORSIM_VEHICLE_DATA} ${CMAKE_CURRENT_SOURCE_DIR}/vehicle/embed_vehicle_data.cmake
+  COMMENT "Embedding vehicle data files"
+  VERBATIM)
+target_sources(rotorsim PRIVATE ${ROTORSIM_BUILTIN_DATA_CPP})

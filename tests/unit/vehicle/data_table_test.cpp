@@ -1,0 +1,45 @@
+// Vehicle data files: the built-in Puma and Bo105 data parse, values come back in SI, and any
+// problem names the file and the key.
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "model/model.hpp"
+#include "vehicle/data_table.hpp"
+
+using namespace rotorsim;
+using namespace rotorsim::vehicle;
+
+namespace {
+std::string message_of(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const model::ModelError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+}  // namespace
+
+TEST(VehicleData, builtin_puma_and_bo105_parse_with_padfield_values) {
+    const DataTable puma(builtin_vehicle_data("puma"), "puma.toml");
+    EXPECT_EQ(puma.number("main_rotor.radius"), 7.5);       // Padfield Table 4B.3
+    EXPECT_EQ(puma.integer("main_rotor.rotation"), -1);     // clockwise
+    EXPECT_NEAR(puma.angle("main_rotor.shaft_tilt_deg"), 5.0 * std::numbers::pi / 180, 1e-15);
+    EXPECT_EQ(puma.vector3("main_rotor.hub").z(), -2.157);
+    EXPECT_EQ(puma.vectors3("landing_gear.points").size(), 3u);
+    const DataTable bo105(builtin_vehicle_data("bo105"), "bo105.toml");
+    EXPECT_EQ(bo105.number("mass.mass"), 2200.0);           // Padfield Table 4B.2
+    EXPECT_EQ(bo105.integer("main_rotor.rotation"), 1);
+    EXPECT_EQ(bo105.numbers("fuselage.m").size(), 4u);
+    EXPECT_TRUE(builtin_vehicle_data("no_such_vehicle").empty());
+}
+
+TEST(VehicleData, problems_name_the_file_and_the_key) {
+    const DataTable t("[a]\nx = 1.5\ns = \"text\"\nv = [1, 2]\n", "test.toml");
+    EXPECT_EQ(message_of([&] { t.number("a.y"); }), "test.toml: a.y: missing");
+    EXPECT_EQ(message_of([&] { t.number("a.s"); }), "test.toml: a.s: not a number");
+    EXPECT_EQ(message_of([&] { t.integer("a.x"); }), "test.toml: a.x: not an integer");
+    EXPECT_EQ(message_of([&] { t.vector3("a.v"); }), "test.toml: a.v: needs 3 numbers (x, y, z)");
+    EXPECT_NE(message_of([] { DataTable("[a\nx=", "broken.toml"); }).find("broken.toml:1"), std::string::npos);
+}
