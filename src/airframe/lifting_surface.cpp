@@ -1,0 +1,74 @@
+#include "airframe/lifting_surface.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "model/model.hpp"
+
+namespace rotorsim::airframe {
+
+namespace {
+void require(bool ok, const char* what) {
+    if (!ok) throw model::ModelError(std::string("LiftingSurfaceParameters: ") + what);
+}
+}  // namespace
+
+LiftingSurface::LiftingSurface(const LiftingSurfaceParameters& p) : p_(p) {
+    require(p.area > 0.0, "area must be > 0");
+    require(p.lift_slope > 0.0, "lift_slope must be > 0");
+    require(p.aspect_ratio > 0.0 && p.span_efficiency > 0.0, "aspect_ratio and span_efficiency must be > 0");
+    require(p.cd0 >= 0.0, "cd0 must be >= 0");
+    require(p.blend_start > 0.0 && p.blend_width >= 0.0 && p.blend_start + p.blend_width < std::numbers::pi / 2,
+            "blend_start must be > 0, blend_width >= 0, their sum below 90 deg");
+    require(std::isfinite(p.incidence) && std::isfinite(p.lift_cubic) && p.position.allFinite(),
+            "incidence, lift_cubic and position must be finite");
+    k_induced_ = 1.0 / (std::numbers::pi * p.span_efficiency * p.aspect_ratio);
+}
+
+SurfaceCoefficients LiftingSurface::coefficients(double alpha) const {
+    const double a = std::remainder(alpha, 2.0 * std::numbers::pi);  // [-pi, pi], odd in alpha
+    const double abs_a = std::abs(a);
+    double w;  // weight of the small-angle law (§4.5 smoothstep)
+    if (abs_a <= p_.blend_start) {
+        w = 1.0;
+    } else if (abs_a >= p_.blend_start + p_.blend_width) {
+        w = 0.0;
+    } else {
+        const double t = (abs_a - p_.blend_start) / p_.blend_width;
+        w = 1.0 - t * t * (3.0 - 2.0 * t);
+    }
+    SurfaceCoefficients c;
+    if (w > 0.0) {
+        const double cl = p_.lift_slope * a * (1.0 + p_.lift_cubic * a * a);
+        c.cl += w * cl;
+        c.cd += w * (p_.cd0 + k_induced_ * cl * cl);
+    }
+    if (w < 1.0) {
+        c.cl += (1.0 - w) * p_.large_angle_lift * std::sin(2.0 * a);
+        c.cd += (1.0 - w) * std::max(p_.large_angle_drag_d - p_.large_angle_drag_e * std::cos(2.0 * a), p_.cd0);
+    }
+    return c;
+}
+
+LiftingSurfaceOutput LiftingSurface::evaluate(const AirframeState& s, double wash) const {
+    const Vec3 v = vehicle::point_velocity(s, p_.position);
+    const int k = p_.plane == SurfacePlane::horizontal ? 2 : 1;  // normal-force axis
+    const double uc = v.x(), wc = v[k];
+    LiftingSurfaceOutput o;
+    o.flow_angle = std::atan2(wc, uc);
+    o.alpha = std::remainder(o.flow_angle + p_.incidence - wash, 2.0 * std::numbers::pi);
+    o.coefficients = coefficients(o.alpha);
+    o.dynamic_pressure = 0.5 * s.density * (uc * uc + wc * wc);
+    o.lift = o.dynamic_pressure * p_.area * o.coefficients.cl;
+    o.drag = o.dynamic_pressure * p_.area * o.coefficients.cd;
+    const double cg = std::cos(o.flow_angle), sg = std::sin(o.flow_angle);
+    Vec3 f = Vec3::Zero();
+    f.x() = o.lift * sg - o.drag * cg;
+    f[k] = -o.lift * cg - o.drag * sg;
+    o.loads = Loads::at(p_.position, s.cg, f);
+    return o;
+}
+
+}  // namespace rotorsim::airframe
