@@ -1,0 +1,165 @@
+#include "airframe/fuselage.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "model/model.hpp"
+
+namespace rotorsim::airframe {
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+constexpr double kRadToDeg = 180.0 / kPi;
+
+void require(bool ok, const char* what) {
+    if (!ok) throw model::ModelError(std::string("FuselageParameters: ") + what);
+}
+
+double cubic(const Cubic& c, double a) { return c[0] + a * (c[1] + a * (c[2] + a * c[3])); }
+
+// Weight of the fit: 1 for |a| <= lo, 0 for |a| >= hi, linear between (CHOICE 24).
+double fit_weight(double a, double lo, double hi) {
+    const double x = std::abs(a);
+    if (x <= lo) return 1.0;
+    if (x >= hi) return 0.0;
+    return (hi - x) / (hi - lo);
+}
+
+// Padfield, Helicopter Flight Dynamics, App. 4B, Table 4B.4 (generalised fuselage coefficients,
+// used in Helisim at large angles); numbers as read from the public mirror (validation-data.md §5)
+// and HEROES PadBo105Fus.m / PadPumaFus.m (config notes), which agree on Cxf, Czf, Cmf.
+constexpr double kCxDeg[] = {-180, -160, -90, -30, 0, 20, 90, 160, 180};
+constexpr double kCxVal[] = {0.1, 0.08, 0.0, -0.07, -0.08, -0.07, 0.0, 0.08, 0.1};
+constexpr double kCzDeg[] = {-180, -160, -120, -60, -20, 0, 20, 60, 120, 160, 180};
+constexpr double kCzVal[] = {0.0, 0.15, 1.3, 1.3, 0.15, 0.0, -0.15, -1.3, -1.3, -0.15, 0.0};
+constexpr double kCmDeg[] = {-205, -160, -130, -60, -25, 25, 60, 130, 155, 200};
+constexpr double kCmVal[] = {0.02, -0.03, 0.1, 0.1, -0.04, 0.02, -0.1, -0.1, 0.02, -0.03};
+// Side force and yawing moment: HEROES tables (no stated Padfield origin, config notes). C_nf is
+// "Cnfa" of the mirror extended with zeros at +-180 deg (spec §8.2), identical to HEROES's.
+constexpr double kCyDeg[] = {-180, -150, -20, 0, 20, 150, 180};
+constexpr double kCyVal[] = {0.0, 0.5235, 0.5235, -0.001213, -0.5235, -0.5235, 0.0};
+constexpr double kCnDeg[] = {-180, -90, -70, -25, 0, 25, 70, 90, 180};
+constexpr double kCnVal[] = {0.0, -0.1, -0.1, 0.005, 0.0, -0.005, 0.1, 0.1, 0.0};
+}  // namespace
+
+double AngleTable::operator()(double angle_rad) const {
+    double a = std::remainder(angle_rad * kRadToDeg, 360.0);  // [-180, 180]
+    if (a < degrees.front()) a += 360.0;
+    if (a > degrees.back()) a -= 360.0;
+    a = std::clamp(a, degrees.front(), degrees.back());
+    const auto it = std::upper_bound(degrees.begin(), degrees.end(), a);
+    const std::size_t i = std::min<std::size_t>(std::max<std::ptrdiff_t>(it - degrees.begin(), 1), degrees.size() - 1);
+    const double t = (a - degrees[i - 1]) / (degrees[i] - degrees[i - 1]);
+    return values[i - 1] + t * (values[i] - values[i - 1]);
+}
+
+const FuselageTables& padfield_table_4b4() {
+    static const FuselageTables t{{kCxDeg, kCxVal}, {kCzDeg, kCzVal}, {kCmDeg, kCmVal},
+                                  {kCyDeg, kCyVal}, {kCnDeg, kCnVal}};
+    return t;
+}
+
+// Padfield App. 4B eqns (4B.6)-(4B.10), Bo105: N, N m at 30.48 m/s, angles in rad. Sources (config
+// notes): heli-air.net mirror of Padfield, HEROES PadBo105Fus.m, SimCase Model_BO105 (confirmed).
+FuselageFits bo105_fuselage_fits() {
+    return {{-580.6, -454.0, 6.2, 4648.9},
+            {-51.1, -1202.0, 1515.7, -604.2},
+            {-1191.8, 12752.0, 8201.3, -5796.7},
+            {-6.9, -2399.0, -1.7, 12.7},
+            {0.0, -10028.0, 0.0, 0.0}};
+}
+
+// Padfield App. 4B eqns (4B.11)-(4B.15), Puma; single source (HEROES PadPumaFus.m, config notes).
+FuselageFits puma_fuselage_fits() {
+    return {{-822.9, 44.5, 911.9, 1663.6},
+            {-458.2, -5693.7, 2077.3, -3958.9},
+            {-1065.7, 8745.0, 12473.5, -10033.0},
+            {0.0, -11672.0, 0.0, 0.0},
+            {0.0, -24269.2, 0.0, 97619.0}};
+}
+
+// S_p, S_s, l_f: HEROES (single public re-use, unverified, CHOICE 23).
+FuselageParameters bo105_fuselage() {
+    FuselageParameters p;
+    p.fits = bo105_fuselage_fits();
+    p.plan_area = 7.5;
+    p.side_area = 8.3;
+    p.length = 8.56;
+    return p;
+}
+FuselageParameters puma_fuselage() {
+    FuselageParameters p;
+    p.fits = puma_fuselage_fits();
+    p.plan_area = 24.6;
+    p.side_area = 30.6;
+    p.length = 14.06;
+    return p;
+}
+
+Fuselage::Fuselage(const FuselageParameters& p) : p_(p) {
+    require(p.min_speed >= 0.0, "min_speed must be >= 0");
+    if (p.model == FuselageModel::padfield) {
+        require(p.plan_area > 0.0 && p.side_area > 0.0 && p.length > 0.0, "plan_area, side_area, length must be > 0");
+        require(p.reference_dynamic_pressure > 0.0, "reference_dynamic_pressure must be > 0");
+        require(p.fit_limit > 0.0 && p.table_start > p.fit_limit && p.table_start < kPi / 2,
+                "need 0 < fit_limit < table_start < 90 deg");
+        for (const AngleTable* t : {&p.tables.cx, &p.tables.cz, &p.tables.cm, &p.tables.cy, &p.tables.cn}) {
+            require(t->degrees.size() >= 2 && t->degrees.size() == t->values.size(), "tables need >= 2 matching points");
+            require(std::is_sorted(t->degrees.begin(), t->degrees.end()) && t->degrees.front() <= -180.0 &&
+                        t->degrees.back() >= 180.0,
+                    "table breakpoints must be increasing and cover -180..180 deg");
+        }
+    } else {
+        require((p.plate_areas.array() >= 0.0).all(), "plate_areas must be >= 0");
+    }
+}
+
+FuselageOutput Fuselage::evaluate(const AirframeState& s) const {
+    const Vec3 ref = p_.reference_point.value_or(s.cg);
+    const Vec3 v = vehicle::point_velocity(s, ref);
+    FuselageOutput o;
+    const double v2 = v.squaredNorm(), vxz2 = v.x() * v.x() + v.z() * v.z();
+    o.alpha = std::atan2(v.z(), v.x());
+    o.beta = std::atan2(v.y(), std::sqrt(vxz2));
+    o.dynamic_pressure = 0.5 * s.density * v2;
+    if (v2 < p_.min_speed * p_.min_speed) return o;  // §8.3: angles undefined, loads ~0
+
+    Vec3 f, m = Vec3::Zero();
+    if (p_.model == FuselageModel::padfield) {
+        const double pxz = 0.5 * s.density * vxz2, pd = o.dynamic_pressure;
+        const double inv_ref = 1.0 / p_.reference_dynamic_pressure;
+        const double wa = fit_weight(o.alpha, p_.fit_limit, p_.table_start);
+        const double wb = fit_weight(o.beta, p_.fit_limit, p_.table_start);
+        double x = 0, z = 0, my = 0, y = 0, n = 0;
+        if (wa > 0.0) {
+            x += wa * cubic(p_.fits.x, o.alpha) * inv_ref;
+            z += wa * cubic(p_.fits.z, o.alpha) * inv_ref;
+            my += wa * cubic(p_.fits.m, o.alpha) * inv_ref;
+        }
+        if (wa < 1.0) {
+            x += (1.0 - wa) * p_.plan_area * p_.tables.cx(o.alpha);
+            z += (1.0 - wa) * p_.plan_area * p_.tables.cz(o.alpha);
+            my += (1.0 - wa) * p_.plan_area * p_.length * p_.tables.cm(o.alpha);
+        }
+        if (wb > 0.0) {
+            y += wb * cubic(p_.fits.y, o.beta) * inv_ref;
+            n += wb * cubic(p_.fits.n, o.beta) * inv_ref;
+        }
+        if (wb < 1.0) {
+            y += (1.0 - wb) * p_.side_area * p_.tables.cy(o.beta);
+            n += (1.0 - wb) * p_.side_area * p_.length * p_.tables.cn(o.beta);
+        }
+        f = Vec3(pxz * x, pd * y, pxz * z);
+        m = Vec3(0.0, pxz * my, pd * n);
+    } else {
+        const double half_rho_v = 0.5 * s.density * std::sqrt(v2);
+        f = -half_rho_v * p_.plate_areas.cwiseProduct(v);
+        m.y() = o.dynamic_pressure * p_.munk_volume_coefficient * std::sin(2.0 * o.alpha);
+    }
+    o.loads = Loads::at(ref, s.cg, f, m);
+    return o;
+}
+
+}  // namespace rotorsim::airframe
