@@ -59,21 +59,36 @@ Initial default_initial(Causality c, Variability v) {
     return Initial::none;
 }
 
+namespace {
+Variable make(std::string name, fmi2ValueReference vr, VarType type, Causality c, Variability v,
+              std::optional<Initial> initial, void* value) {
+    Variable x;
+    x.name = std::move(name);
+    x.vr = vr;
+    x.type = type;
+    x.causality = c;
+    x.variability = v;
+    x.initial = initial.value_or(default_initial(c, v));
+    x.value = value;
+    return x;
+}
+}  // namespace
+
 Variable& VariableTable::real(fmi2ValueReference vr, std::string name, double& value, Causality c,
                               Variability v, std::optional<Initial> initial) {
-    return add({std::move(name), vr, VarType::Real, c, v, initial.value_or(default_initial(c, v)), &value});
+    return add(make(std::move(name), vr, VarType::Real, c, v, initial, &value));
 }
 Variable& VariableTable::integer(fmi2ValueReference vr, std::string name, int& value, Causality c,
                                  Variability v, std::optional<Initial> initial) {
-    return add({std::move(name), vr, VarType::Integer, c, v, initial.value_or(default_initial(c, v)), &value});
+    return add(make(std::move(name), vr, VarType::Integer, c, v, initial, &value));
 }
 Variable& VariableTable::boolean(fmi2ValueReference vr, std::string name, bool& value, Causality c,
                                  Variability v, std::optional<Initial> initial) {
-    return add({std::move(name), vr, VarType::Boolean, c, v, initial.value_or(default_initial(c, v)), &value});
+    return add(make(std::move(name), vr, VarType::Boolean, c, v, initial, &value));
 }
 Variable& VariableTable::string(fmi2ValueReference vr, std::string name, std::string& value, Causality c,
                                 Variability v, std::optional<Initial> initial) {
-    return add({std::move(name), vr, VarType::String, c, v, initial.value_or(default_initial(c, v)), &value});
+    return add(make(std::move(name), vr, VarType::String, c, v, initial, &value));
 }
 
 Variable& VariableTable::add(Variable v) {

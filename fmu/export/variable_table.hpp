@@ -34,6 +34,18 @@ struct Variable {
     Variability variability = Variability::continuous;
     Initial initial = Initial::none;
     void* value = nullptr;  // double*, int*, bool*, std::string* by type
+    // What FMI tools show users (used to write modelDescription.xml, packaging/mdgen.cpp).
+    std::string description;
+    std::string unit;          // a unit name of packaging/units (Real only)
+    std::string display_unit;  // e.g. deg for rad, kt for m/s
+
+    // Chained after a declaration: table.real(...).describe("Airspeed", "m/s", "kt").
+    Variable& describe(std::string text, std::string unit_name = {}, std::string display = {}) {
+        description = std::move(text);
+        unit = std::move(unit_name);
+        display_unit = std::move(display);
+        return *this;
+    }
 
     double& real() const { return *static_cast<double*>(value); }
     int& integer() const { return *static_cast<int*>(value); }
