@@ -1,6 +1,6 @@
 # rotorsim_add_fmu(NAME <Name> SOURCES <binding sources...>
 #                  [RESOURCES <files...>] [DOCUMENTATION <files...>]
-#                  [XML <modelDescription.xml>] [OUTPUT_DIR <dir>])
+#                  [XML <modelDescription.xml>] [OUTPUT_DIR <dir>] [GENERATED_XML])
 #
 # Builds the FMU <Name> (modelIdentifier = <Name>) from one binding and the generic export layer,
 # and assembles build/fmus/<Name>.fmu:
@@ -9,6 +9,8 @@
 #   resources/...                  <- RESOURCES
 #   documentation/...              <- DOCUMENTATION (index.html first)
 # XML and OUTPUT_DIR default to modelDescription/<Name>.xml and build/fmus (tests override them).
+# GENERATED_XML adds the target <Name>_mdgen that writes the XML from the binding (the binding
+# then also defines fmu_documentation()); regenerate with `build/<Name>_mdgen > <xml>`.
 # Before zipping, the build validates the XML against the FMI 2.0 schema and checks the binding's
 # variable table against it (packaging/mdcheck.cpp), so binary and XML cannot drift.
 
@@ -19,7 +21,7 @@ add_executable(rotorsim_fmu_zip ${ROTORSIM_PACKAGING_DIR}/fmu_zip.cpp)
 target_link_libraries(rotorsim_fmu_zip PRIVATE PkgConfig::LIBZIP)
 
 function(rotorsim_add_fmu)
-  cmake_parse_arguments(FMU "" "NAME;XML;OUTPUT_DIR" "SOURCES;RESOURCES;DOCUMENTATION" ${ARGN})
+  cmake_parse_arguments(FMU "GENERATED_XML" "NAME;XML;OUTPUT_DIR" "SOURCES;RESOURCES;DOCUMENTATION" ${ARGN})
   if(NOT FMU_NAME OR NOT FMU_SOURCES)
     message(FATAL_ERROR "rotorsim_add_fmu: NAME and SOURCES are required")
   endif()
@@ -71,6 +73,12 @@ function(rotorsim_add_fmu)
     DEPENDS ${xml} ${name}_mdcheck
     COMMENT "Checking ${name}'s modelDescription.xml against the FMI 2.0 schema and the binding"
     VERBATIM)
+
+  if(FMU_GENERATED_XML)
+    add_executable(${name}_mdgen EXCLUDE_FROM_ALL ${ROTORSIM_PACKAGING_DIR}/mdgen.cpp $<TARGET_OBJECTS:${name}_binding>)
+    target_link_libraries(${name}_mdgen PRIVATE rotorsim_fmu_export)
+    set_target_properties(${name}_mdgen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  endif()
 
   # Stage and zip.
   set(stage ${CMAKE_BINARY_DIR}/fmu_staging/${name})

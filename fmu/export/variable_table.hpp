@@ -38,12 +38,19 @@ struct Variable {
     std::string description;
     std::string unit;          // a unit name of packaging/units (Real only)
     std::string display_unit;  // e.g. deg for rad, kt for m/s
+    // An output computed from the states and time only (no direct feedthrough from an input):
+    // declared with dependencies="" so masters need not iterate (facts note section 9).
+    bool from_states_only = false;
 
     // Chained after a declaration: table.real(...).describe("Airspeed", "m/s", "kt").
     Variable& describe(std::string text, std::string unit_name = {}, std::string display = {}) {
         description = std::move(text);
         unit = std::move(unit_name);
         display_unit = std::move(display);
+        return *this;
+    }
+    Variable& states_only() {
+        from_states_only = true;
         return *this;
     }
 

@@ -1,0 +1,123 @@
+#include "helicopter_variables.hpp"
+
+namespace rotorsim::fmu {
+
+void bind_helicopter_variables(vehicle::HelicopterModel& m, VariableTable& t) {
+    using C = Causality;
+    using V = Variability;
+    // ---- parameters (fixed: they shape the model at initialization) ----
+    t.real(1, "mass", m.mass, C::parameter, V::fixed).describe("Aircraft mass", "kg");
+    t.real(2, "Ixx", m.ixx, C::parameter, V::fixed).describe("Roll moment of inertia about the cg", "kg.m2");
+    t.real(3, "Iyy", m.iyy, C::parameter, V::fixed).describe("Pitch moment of inertia about the cg", "kg.m2");
+    t.real(4, "Izz", m.izz, C::parameter, V::fixed).describe("Yaw moment of inertia about the cg", "kg.m2");
+    t.real(5, "Ixz", m.ixz, C::parameter, V::fixed).describe("Product of inertia (integral of x z dm, Padfield sign)", "kg.m2");
+    t.real(6, "cg_x", m.cg_x, C::parameter, V::fixed).describe("cg forward of the airframe reference point (nominal cg)", "m");
+    t.real(7, "cg_y", m.cg_y, C::parameter, V::fixed).describe("cg to starboard of the reference point", "m");
+    t.real(8, "cg_z", m.cg_z, C::parameter, V::fixed).describe("cg below the reference point", "m");
+    t.integer(9, "inflow_model", m.inflow_model, C::parameter, V::fixed)
+        .describe("Main-rotor inflow: 0 Pitt-Peters 3-state nonuniform (sideward change), 1 Pitt-Peters uniform, 2 quasi-dynamic uniform");
+    t.integer(10, "segments", m.segments, C::parameter, V::fixed).describe("Blade segments (equal annuli)");
+    t.integer(11, "azimuth_steps", m.azimuth_steps, C::parameter, V::fixed)
+        .describe("Fixed integration steps per rotor revolution (RK4)");
+    t.real(12, "initial_u", m.initial_u, C::parameter, V::fixed).describe("Initial body-axis velocity u", "m/s", "kt");
+    t.real(13, "initial_v", m.initial_v, C::parameter, V::fixed).describe("Initial body-axis velocity v", "m/s", "kt");
+    t.real(14, "initial_w", m.initial_w, C::parameter, V::fixed).describe("Initial body-axis velocity w", "m/s", "kt");
+    t.real(15, "initial_p", m.initial_p, C::parameter, V::fixed).describe("Initial roll rate", "rad/s", "deg/s");
+    t.real(16, "initial_q", m.initial_q, C::parameter, V::fixed).describe("Initial pitch rate", "rad/s", "deg/s");
+    t.real(17, "initial_r", m.initial_r, C::parameter, V::fixed).describe("Initial yaw rate", "rad/s", "deg/s");
+    t.real(18, "initial_roll", m.initial_roll, C::parameter, V::fixed).describe("Initial roll angle", "rad", "deg");
+    t.real(19, "initial_pitch", m.initial_pitch, C::parameter, V::fixed).describe("Initial pitch angle", "rad", "deg");
+    t.real(20, "initial_heading", m.initial_heading, C::parameter, V::fixed).describe("Initial heading", "rad", "deg");
+    t.real(21, "initial_north", m.initial_north, C::parameter, V::fixed).describe("Initial cg position north", "m");
+    t.real(22, "initial_east", m.initial_east, C::parameter, V::fixed).describe("Initial cg position east", "m");
+    t.real(23, "initial_altitude", m.initial_altitude, C::parameter, V::fixed).describe("Initial cg altitude", "m");
+    t.integer(24, "contact_mode", m.contact_mode, C::parameter, V::fixed)
+        .describe("Landing-gear contact: 0 none, 1 flat ground at ground_altitude, 2 moving deck from the deck inputs");
+    t.real(25, "ground_altitude", m.ground_altitude, C::parameter, V::fixed).describe("Ground plane altitude (contact_mode 1)", "m");
+
+    // ---- inputs ----
+    t.real(100, "collective", m.collective, C::input).describe("Main-rotor collective pitch theta0 (at r = 0)", "rad", "deg");
+    t.real(101, "longitudinal_cyclic", m.longitudinal_cyclic, C::input)
+        .describe("Main-rotor cyclic theta1s, rotor frame: > 0 tilts the disc back", "rad", "deg");
+    t.real(102, "lateral_cyclic", m.lateral_cyclic, C::input)
+        .describe("Main-rotor cyclic theta1c, rotor frame: > 0 raises the advancing side", "rad", "deg");
+    t.real(103, "tail_collective", m.tail_collective, C::input).describe("Tail-rotor collective pitch", "rad", "deg");
+    t.real(104, "wind_north", m.wind_north, C::input).describe("Wind velocity toward north", "m/s", "kt");
+    t.real(105, "wind_east", m.wind_east, C::input).describe("Wind velocity toward east", "m/s", "kt");
+    t.real(106, "wind_down", m.wind_down, C::input).describe("Wind velocity downward", "m/s", "kt");
+    t.real(107, "deck_north", m.deck_north, C::input).describe("Landing spot position north (contact_mode 2)", "m");
+    t.real(108, "deck_east", m.deck_east, C::input).describe("Landing spot position east", "m");
+    t.real(109, "deck_down", m.deck_down, C::input).describe("Landing spot position down", "m");
+    t.real(110, "deck_velocity_north", m.deck_velocity_north, C::input).describe("Landing spot velocity north", "m/s", "kt");
+    t.real(111, "deck_velocity_east", m.deck_velocity_east, C::input).describe("Landing spot velocity east", "m/s", "kt");
+    t.real(112, "deck_velocity_down", m.deck_velocity_down, C::input).describe("Landing spot velocity down", "m/s");
+    t.real(113, "deck_roll", m.deck_roll, C::input).describe("Deck roll angle", "rad", "deg");
+    t.real(114, "deck_pitch", m.deck_pitch, C::input).describe("Deck pitch angle", "rad", "deg");
+    t.real(115, "deck_heading", m.deck_heading, C::input).describe("Deck heading", "rad", "deg");
+    t.real(116, "deck_rate_p", m.deck_rate_p, C::input).describe("Deck roll rate (deck body axes)", "rad/s", "deg/s");
+    t.real(117, "deck_rate_q", m.deck_rate_q, C::input).describe("Deck pitch rate (deck body axes)", "rad/s", "deg/s");
+    t.real(118, "deck_rate_r", m.deck_rate_r, C::input).describe("Deck yaw rate (deck body axes)", "rad/s", "deg/s");
+
+    // ---- outputs from the states alone ----
+    auto state_out = [&](fmi2ValueReference vr, const char* name, double& value, const char* text, const char* unit,
+                         const char* display = "") {
+        t.real(vr, name, value, C::output).describe(text, unit, display).states_only();
+    };
+    state_out(200, "north", m.north, "cg position north", "m");
+    state_out(201, "east", m.east, "cg position east", "m");
+    state_out(202, "down", m.down, "cg position down", "m");
+    state_out(203, "altitude", m.altitude, "cg altitude", "m");
+    state_out(204, "u", m.u, "Body-axis velocity u (inertial)", "m/s", "kt");
+    state_out(205, "v", m.v, "Body-axis velocity v (inertial)", "m/s", "kt");
+    state_out(206, "w", m.w, "Body-axis velocity w (inertial)", "m/s", "kt");
+    state_out(207, "velocity_north", m.velocity_north, "Earth velocity north", "m/s", "kt");
+    state_out(208, "velocity_east", m.velocity_east, "Earth velocity east", "m/s", "kt");
+    state_out(209, "velocity_down", m.velocity_down, "Earth velocity down", "m/s");
+    state_out(210, "p", m.p, "Roll rate", "rad/s", "deg/s");
+    state_out(211, "q", m.q, "Pitch rate", "rad/s", "deg/s");
+    state_out(212, "r", m.r, "Yaw rate", "rad/s", "deg/s");
+    state_out(213, "roll", m.roll, "Roll angle (Euler 3-2-1)", "rad", "deg");
+    state_out(214, "pitch", m.pitch, "Pitch angle (Euler 3-2-1)", "rad", "deg");
+    state_out(215, "heading", m.heading, "Heading (Euler 3-2-1)", "rad", "deg");
+    state_out(216, "roll_rate", m.roll_rate, "Euler roll rate", "rad/s", "deg/s");
+    state_out(217, "pitch_rate", m.pitch_rate, "Euler pitch rate", "rad/s", "deg/s");
+    state_out(218, "heading_rate", m.heading_rate, "Euler heading rate", "rad/s", "deg/s");
+    state_out(219, "rotor_azimuth", m.rotor_azimuth, "First-blade azimuth, from the tail in the direction of rotation", "rad", "deg");
+    state_out(220, "beta0", m.beta0, "Main-rotor coning (rotor frame)", "rad", "deg");
+    state_out(221, "beta1s", m.beta1s, "Main-rotor lateral flap (rotor frame): > 0 advancing side up", "rad", "deg");
+    state_out(222, "beta1c", m.beta1c, "Main-rotor longitudinal flap (rotor frame): > 0 disc tilted forward", "rad", "deg");
+    state_out(223, "lambda_tail", m.lambda_tail, "Tail-rotor inflow ratio", "1");
+    state_out(224, "disc_tilt_forward", m.disc_tilt_forward, "Tip-path plane tilt forward relative to the shaft", "rad", "deg");
+    state_out(225, "disc_tilt_starboard", m.disc_tilt_starboard, "Tip-path plane tilt to starboard relative to the shaft", "rad", "deg");
+
+    // ---- outputs that depend on the inputs directly (controls, wind, deck) ----
+    auto out = [&](fmi2ValueReference vr, const char* name, double& value, const char* text, const char* unit,
+                   const char* display = "") { t.real(vr, name, value, C::output).describe(text, unit, display); };
+    out(240, "u_dot", m.u_dot, "Body-axis acceleration du/dt", "m/s2");
+    out(241, "v_dot", m.v_dot, "Body-axis acceleration dv/dt", "m/s2");
+    out(242, "w_dot", m.w_dot, "Body-axis acceleration dw/dt", "m/s2");
+    out(243, "specific_force_x", m.specific_force_x, "Specific force at the cg, body x (accelerometer reading)", "m/s2");
+    out(244, "specific_force_y", m.specific_force_y, "Specific force at the cg, body y", "m/s2");
+    out(245, "specific_force_z", m.specific_force_z, "Specific force at the cg, body z (-g in a level hover)", "m/s2");
+    out(246, "airspeed", m.airspeed, "True airspeed of the cg", "m/s", "kt");
+    out(247, "sideslip", m.sideslip, "Sideslip angle asin(v_a/V)", "rad", "deg");
+    out(248, "angle_of_attack", m.angle_of_attack, "Angle of attack atan2(w_a, u_a)", "rad", "deg");
+    out(249, "lambda0", m.lambda0, "Main-rotor uniform inflow ratio", "1");
+    out(250, "lambda1s", m.lambda1s, "Main-rotor lateral inflow harmonic (rotor frame)", "1");
+    out(251, "lambda1c", m.lambda1c, "Main-rotor longitudinal inflow harmonic", "1");
+    out(252, "main_rotor_thrust", m.main_rotor_thrust, "Main-rotor thrust along the shaft", "N");
+    out(253, "main_rotor_torque", m.main_rotor_torque, "Main-rotor aerodynamic torque (> 0 absorbs power)", "N.m");
+    out(254, "main_rotor_power", m.main_rotor_power, "Main-rotor power", "W");
+    out(255, "thrust_coefficient", m.thrust_coefficient, "Main-rotor thrust coefficient C_T (tip-path-plane axes)", "1");
+    out(256, "tail_rotor_thrust", m.tail_rotor_thrust, "Tail-rotor thrust along its thrust direction", "N");
+    out(257, "contact_force", m.contact_force, "Total landing-gear normal force", "N");
+    out(258, "gear_height", m.gear_height, "Lowest gear contact point above the ground or deck", "m");
+    out(259, "gear_closing_speed", m.gear_closing_speed, "Closing speed of that point toward the surface (sink rate)", "m/s");
+    t.integer(260, "contact_points", m.contact_points, C::output).describe("Gear points in contact");
+    t.boolean(261, "tail_rotor_vortex_ring", m.tail_rotor_vortex_ring, C::output)
+        .describe("Tail rotor in the vortex-ring region: momentum solution not unique (spec 6.2)");
+    t.boolean(262, "pitt_peters_outside_range", m.pitt_peters_outside_range, C::output)
+        .describe("Main-rotor wake skew beyond the Pitt-Peters range (clipped)");
+}
+
+}  // namespace rotorsim::fmu

@@ -1,0 +1,12 @@
+#pragma once
+// The variables of a helicopter FMU (Puma.fmu, Bo105.fmu): one table serves both, so the two
+// FMUs have the same interface and differ only in their vehicle data.
+// Value references: parameters 1-99, inputs 100-199, outputs 200-299.
+#include "export/variable_table.hpp"
+#include "vehicle/helicopter_model.hpp"
+
+namespace rotorsim::fmu {
+
+void bind_helicopter_variables(vehicle::HelicopterModel& m, VariableTable& t);
+
+}  // namespace rotorsim::fmu
