@@ -20,3 +20,16 @@ target_compile_definitions(bench_master PRIVATE
 if(TARGET master_test_fmus)
   add_dependencies(bench_master master_test_fmus)
 endif()
+
+# One full Puma derivative evaluation (and the main rotor alone): us per evaluation and the implied
+# real-time factor at 200 azimuth steps/rev with RK4 (Google Benchmark).
+find_package(benchmark REQUIRED)
+rotorsim_add_bench(bench_helicopter_eval bench_helicopter_eval.cpp)
+target_link_libraries(bench_helicopter_eval PRIVATE rotorsim benchmark::benchmark)
+
+# Puma.fmu's real-time factor through the C ABI, against the native model in the same process.
+rotorsim_add_bench(bench_puma_fmu bench_puma_fmu.cpp ${CMAKE_SOURCE_DIR}/tests/fmu/fmu_loader.cpp)
+target_include_directories(bench_puma_fmu PRIVATE ${CMAKE_SOURCE_DIR}/tests/fmu)
+target_link_libraries(bench_puma_fmu PRIVATE rotorsim rotorsim_modeldesc rotorsim_fmi2_headers PkgConfig::LIBZIP ${CMAKE_DL_LIBS})
+target_compile_definitions(bench_puma_fmu PRIVATE ROTORSIM_PUMA_FMU="${ROTORSIM_FMU_DIR}/Puma.fmu")
+add_dependencies(bench_puma_fmu Puma_fmu)
