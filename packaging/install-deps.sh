@@ -13,6 +13,7 @@ packages=(
   libtomlplusplus-dev                       # vehicle data files (TOML), used header-only
   libgtest-dev libbenchmark-dev             # tests and benchmarks
   binutils                                  # nm / readelf checks of the FMU binaries
+  gnuplot-nox                               # rotorsim CLI sweep plots (SVG)
 )
 missing=()
 for p in "${packages[@]}"; do

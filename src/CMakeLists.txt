@@ -20,3 +20,9 @@ add_custom_command(OUTPUT ${ROTORSIM_BUILTIN_DATA_CPP}
   COMMENT "Embedding vehicle data files"
   VERBATIM)
 target_sources(rotorsim PRIVATE ${ROTORSIM_BUILTIN_DATA_CPP})
+
+# The rotorsim command-line tool (trim, linearise, modes): src/cli, not part of the library.
+add_executable(rotorsim_cli ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/output.cpp
+               ${CMAKE_CURRENT_SOURCE_DIR}/cli/plots.cpp)
+target_link_libraries(rotorsim_cli PRIVATE rotorsim CLI11::CLI11 fmt::fmt)
+set_target_properties(rotorsim_cli PROPERTIES OUTPUT_NAME rotorsim RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

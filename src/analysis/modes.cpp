@@ -104,13 +104,24 @@ std::vector<Mode> modal_analysis(const Eigen::MatrixXd& a, const std::vector<std
 
     if (named) {
         std::vector<std::size_t> lon_osc, lat_osc, lat_real;
+        // A strongly coupled oscillation (e.g. the nonuniform-inflow hover phugoid) counts as
+        // longitudinal when it is the most longitudinal oscillation, has a share >= 0.3 and no
+        // oscillation is predominantly longitudinal.
+        std::size_t most_lon = modes.size();
+        bool any_lon_osc = false;
+        for (std::size_t i = 0; i < modes.size(); ++i) {
+            if (!modes[i].oscillatory || share_rotor[i] > 0.5) continue;
+            if (modes[i].longitudinal_share >= 0.5) any_lon_osc = true;
+            if (most_lon == modes.size() || modes[i].longitudinal_share > modes[most_lon].longitudinal_share) most_lon = i;
+        }
         for (std::size_t i = 0; i < modes.size(); ++i) {
             Mode& m = modes[i];
+            const bool coupled_lon = !any_lon_osc && i == most_lon && m.longitudinal_share >= 0.3;
             if (share_rotor[i] > 0.5) {
                 m.name = "rotor";
             } else if (m.natural_frequency < 1e-7) {
                 m.name = share_heading[i] > 0.5 ? "heading" : "neutral";
-            } else if (m.longitudinal_share >= 0.5) {
+            } else if (m.longitudinal_share >= 0.5 || coupled_lon) {
                 if (m.oscillatory) lon_osc.push_back(i);
                 else m.name = share_w[i] > share_qt[i] ? "heave subsidence" : "pitch subsidence";
             } else {
@@ -123,9 +134,10 @@ std::vector<Mode> modal_analysis(const Eigen::MatrixXd& a, const std::vector<std
         };
         std::sort(lon_osc.begin(), lon_osc.end(), by_frequency);
         for (std::size_t k = 0; k < lon_osc.size(); ++k) modes[lon_osc[k]].name = k == 0 ? "phugoid" : "short period";
-        std::sort(lat_osc.begin(), lat_osc.end(), by_frequency);
-        for (std::size_t k = 0; k < lat_osc.size(); ++k)
-            modes[lat_osc[k]].name = k + 1 == lat_osc.size() ? "Dutch roll" : "lateral oscillation";
+        // Dutch roll: the least damped lateral oscillation.
+        std::sort(lat_osc.begin(), lat_osc.end(),
+                  [&](std::size_t x, std::size_t y) { return modes[x].damping_ratio < modes[y].damping_ratio; });
+        for (std::size_t k = 0; k < lat_osc.size(); ++k) modes[lat_osc[k]].name = k == 0 ? "Dutch roll" : "lateral oscillation";
         std::sort(lat_real.begin(), lat_real.end(), by_frequency);
         for (std::size_t k = 0; k < lat_real.size(); ++k) modes[lat_real[k]].name = "yaw subsidence";
         if (!lat_real.empty()) modes[lat_real.front()].name = "spiral";

@@ -15,12 +15,13 @@
 //   longitudinal, oscillatory           -> lowest frequency "phugoid", others "short period"
 //   longitudinal, real                  -> "heave subsidence" if w leads q and theta, else
 //                                          "pitch subsidence"
-//   lateral, oscillatory                -> highest-|l| lateral pair "Dutch roll", others
-//                                          "lateral oscillation"
+//   lateral, oscillatory                -> least damped "Dutch roll", others "lateral oscillation"
 //   lateral, real                       -> slowest "spiral", fastest with p/phi leading r
 //                                          "roll subsidence", others "yaw subsidence"
-// Strongly coupled modes (e.g. the nonuniform-inflow hover phugoid) take the name of the plane
-// with the larger share; `longitudinal_share` says how coupled each one is.
+// Strongly coupled modes take the name of the plane with the larger share, except that when no
+// oscillation is predominantly longitudinal, the most longitudinal one (share >= 0.3; e.g. the
+// nonuniform-inflow hover phugoid, thesis §6.3) is the phugoid. `longitudinal_share` says how
+// coupled each mode is.
 #include <complex>
 #include <string>
 #include <vector>

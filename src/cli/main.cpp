@@ -1,0 +1,216 @@
+// rotorsim: trim, linearisation and modal analysis of the built-in vehicle models.
+//   rotorsim trim <vehicle> [--speed 0:80:2 | --speed-kt 60] [--gamma deg] [--chi deg] [--alt m]
+//                 [--heading deg] [--psi1 deg] [--turn-rate deg/s] [--inverted]
+//                 [--set name=value ...] [--format table|csv|json] [--plot DIR]
+//   rotorsim linearise <vehicle> ... [--rotor steady|unsteady]
+//   rotorsim modes <vehicle> ...     [--rotor steady|unsteady] [--uncoupled]
+// Any of --speed, --speed-kt, --gamma, --chi, --alt, --psi1 may be a range start:stop:step (a sweep,
+// by continuation, with a progress line on stderr). Exit status: 0 all points converged, 2 some
+// trim failed (reported), 1 usage or model error.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "analysis/helicopter_linearise.hpp"
+#include "analysis/helicopter_trim.hpp"
+#include "cli/output.hpp"
+#include "cli/plots.hpp"
+
+using namespace rotorsim;
+using namespace rotorsim::cli;
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kKt = 1852.0 / 3600.0;
+
+// "a" or "a:b:c" (inclusive of b within half a step).
+std::vector<double> parse_range(const std::string& s, const std::string& what) {
+    std::vector<double> parts;
+    std::size_t start = 0;
+    while (true) {
+        const auto colon = s.find(':', start);
+        const std::string tok = s.substr(start, colon == std::string::npos ? std::string::npos : colon - start);
+        try {
+            std::size_t used = 0;
+            parts.push_back(std::stod(tok, &used));
+            if (used != tok.size()) throw std::invalid_argument(tok);
+        } catch (const std::exception&) {
+            throw CLI::ValidationError(what, "'" + s + "' is not a number or a range start:stop:step");
+        }
+        if (colon == std::string::npos) break;
+        start = colon + 1;
+    }
+    if (parts.size() == 1) return parts;
+    if (parts.size() != 3 || parts[2] == 0.0 || (parts[1] - parts[0]) / parts[2] < 0)
+        throw CLI::ValidationError(what, "range '" + s + "' must be start:stop:step with a step towards stop");
+    std::vector<double> v;
+    const int n = static_cast<int>(std::floor((parts[1] - parts[0]) / parts[2] + 0.5 + 1e-9));
+    for (int i = 0; i <= n; ++i) v.push_back(parts[0] + i * parts[2]);
+    return v;
+}
+
+void set_parameter(vehicle::HelicopterModel& m, const std::string& assignment) {
+    const auto eq = assignment.find('=');
+    if (eq == std::string::npos) throw CLI::ValidationError("--set", "'" + assignment + "' is not name=value");
+    const std::string name = assignment.substr(0, eq), value = assignment.substr(eq + 1);
+    double v = 0;
+    try {
+        std::size_t used = 0;
+        v = std::stod(value, &used);
+        if (used != value.size()) throw std::invalid_argument(value);
+    } catch (const std::exception&) {
+        throw CLI::ValidationError("--set", "value of " + name + " ('" + value + "') is not a number");
+    }
+    std::map<std::string, double*> reals{{"mass", &m.mass},           {"ixx", &m.ixx},
+                                         {"iyy", &m.iyy},             {"izz", &m.izz},
+                                         {"ixz", &m.ixz},             {"cg_x", &m.cg_x},
+                                         {"cg_y", &m.cg_y},           {"cg_z", &m.cg_z},
+                                         {"wind_north", &m.wind_north}, {"wind_east", &m.wind_east},
+                                         {"wind_down", &m.wind_down}};
+    std::map<std::string, int*> ints{{"inflow_model", &m.inflow_model}, {"segments", &m.segments},
+                                     {"azimuth_steps", &m.azimuth_steps}};
+    if (auto it = reals.find(name); it != reals.end()) {
+        *it->second = v;
+    } else if (auto jt = ints.find(name); jt != ints.end()) {
+        if (v != std::floor(v)) throw CLI::ValidationError("--set", name + " must be an integer");
+        *jt->second = static_cast<int>(v);
+    } else {
+        std::string known;
+        for (auto& [k, _] : reals) known += " " + k;
+        for (auto& [k, _] : ints) known += " " + k;
+        throw CLI::ValidationError("--set", "unknown parameter '" + name + "'; known:" + known);
+    }
+}
+
+struct Common {
+    std::string vehicle;
+    std::string speed, speed_kt, gamma = "0", chi = "0", alt = "0", psi1 = "0";
+    double heading = 0, turn_rate = 0;
+    bool inverted = false;
+    std::vector<std::string> sets;
+    std::string format = "table";
+    std::string plot_dir;
+    std::string rotor = "steady";
+    bool uncoupled = false;
+};
+
+void add_common(CLI::App* sub, Common& c, bool linear) {
+    sub->add_option("vehicle", c.vehicle, "puma or bo105")->required()->check(CLI::IsMember({"puma", "bo105"}));
+    sub->add_option("--speed", c.speed, "airspeed, m/s (value or start:stop:step)");
+    sub->add_option("--speed-kt", c.speed_kt, "airspeed, kt (value or range)");
+    sub->add_option("--gamma", c.gamma, "flight-path angle, deg, climb > 0 (value or range)");
+    sub->add_option("--chi", c.chi, "track angle from the nose, deg: 90 sideward to starboard, 180 rearward");
+    sub->add_option("--alt", c.alt, "altitude, m (ISA; value or range)");
+    sub->add_option("--psi1", c.psi1, "first-blade azimuth, deg (value or range)");
+    sub->add_option("--heading", c.heading, "heading, deg");
+    sub->add_option("--turn-rate", c.turn_rate, "steady turn, heading rate deg/s (> 0 to starboard)");
+    sub->add_flag("--inverted", c.inverted, "start the trim upside down (roll 180 deg)");
+    sub->add_option("--set", c.sets, "vehicle parameter name=value (mass, ixx, ..., cg_x, inflow_model, ...)");
+    sub->add_option("--format", c.format, "table, csv or json")->check(CLI::IsMember({"table", "csv", "json"}));
+    sub->add_option("--plot", c.plot_dir, "write SVG plots of the sweep into this directory (gnuplot)");
+    if (linear) {
+        sub->add_option("--rotor", c.rotor, "steady (rotor states quasi-static) or unsteady (kept)")
+            ->check(CLI::IsMember({"steady", "unsteady"}));
+        sub->add_flag("--uncoupled", c.uncoupled, "also the uncoupled longitudinal and lateral subsystems");
+    }
+}
+
+std::vector<analysis::FlightCondition> conditions(const Common& c) {
+    if (!c.speed.empty() && !c.speed_kt.empty()) throw CLI::ValidationError("--speed", "give --speed or --speed-kt, not both");
+    std::vector<double> speed = !c.speed_kt.empty() ? parse_range(c.speed_kt, "--speed-kt")
+                                                    : parse_range(c.speed.empty() ? "0" : c.speed, "--speed");
+    if (!c.speed_kt.empty()) for (double& v : speed) v *= kKt;
+    const auto gamma = parse_range(c.gamma, "--gamma"), chi = parse_range(c.chi, "--chi"),
+               alt = parse_range(c.alt, "--alt"), psi1 = parse_range(c.psi1, "--psi1");
+    int ranges = (speed.size() > 1) + (gamma.size() > 1) + (chi.size() > 1) + (alt.size() > 1) + (psi1.size() > 1);
+    if (ranges > 1) throw CLI::ValidationError("sweep", "only one of --speed/--gamma/--chi/--alt/--psi1 may be a range");
+    std::vector<analysis::FlightCondition> out;
+    const std::size_t n = std::max({speed.size(), gamma.size(), chi.size(), alt.size(), psi1.size()});
+    for (std::size_t i = 0; i < n; ++i) {
+        analysis::FlightCondition f;
+        f.speed = speed[std::min(i, speed.size() - 1)];
+        f.gamma = gamma[std::min(i, gamma.size() - 1)] * kDeg;
+        f.chi = chi[std::min(i, chi.size() - 1)] * kDeg;
+        f.altitude = alt[std::min(i, alt.size() - 1)];
+        f.psi1 = psi1[std::min(i, psi1.size() - 1)] * kDeg;
+        f.heading = c.heading * kDeg;
+        f.turn_rate = c.turn_rate * kDeg;
+        f.inverted = c.inverted;
+        if (f.speed < 0) throw CLI::ValidationError("--speed", "must be >= 0 (use --chi 180 for rearward flight)");
+        out.push_back(f);
+    }
+    return out;
+}
+
+int run(const std::string& command, const Common& c) {
+    vehicle::HelicopterModel m(vehicle::builtin_configuration(c.vehicle));
+    for (const auto& s : c.sets) set_parameter(m, s);
+    m.initialize(0.0);
+    const auto points = conditions(c);
+    const bool sweep = points.size() > 1;
+    auto progress = [&](std::size_t i, std::size_t n, const analysis::TrimResult& r) {
+        if (!sweep) return;
+        std::cerr << fmt::format("\r[{}/{}] V = {:.2f} m/s {}   ", i + 1, n, r.condition.speed,
+                                 r.converged ? fmt::format("converged ({} it)", r.iterations) : "FAILED");
+        if (i + 1 == n) std::cerr << "\n";
+    };
+    analysis::TrimOptions opt;
+    const auto trims = analysis::trim_sweep(m, points, opt, progress);
+    int failures = 0;
+    for (const auto& t : trims)
+        if (!t.converged) {
+            ++failures;
+            std::cerr << "rotorsim: " << t.message << "\n";
+        }
+    std::vector<PointAnalysis> results;
+    for (const auto& t : trims) {
+        PointAnalysis pa;
+        pa.trim = t;
+        if (t.converged && command != "trim") {
+            pa.lin = analysis::linearise_helicopter(m, t);
+            pa.has_lin = true;
+        }
+        results.push_back(std::move(pa));
+    }
+    OutputSettings os{c.format, c.rotor == "unsteady", c.uncoupled, c.vehicle};
+    if (command == "trim") print_trims(std::cout, results, os);
+    else if (command == "linearise") print_linearisations(std::cout, results, os);
+    else print_modes(std::cout, results, os);
+    if (!c.plot_dir.empty()) {
+        const std::string msg = write_plots(c.plot_dir, command, results, os);
+        std::cerr << msg << "\n";
+    }
+    return failures ? 2 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"rotorsim: trim, linearisation and modes of the rotorsim vehicle models"};
+    app.require_subcommand(1);
+    Common c;
+    auto* t = app.add_subcommand("trim", "trim (every state: controls, attitudes, rotor and tail-rotor states)");
+    auto* l = app.add_subcommand("linearise", "A and B matrices and Padfield-normalised derivatives about the trim");
+    auto* mo = app.add_subcommand("modes", "eigenvalues, named modes, frequency, damping, time to half/double");
+    add_common(t, c, false);
+    add_common(l, c, true);
+    add_common(mo, c, true);
+    try {
+        app.parse(argc, argv);
+        const std::string cmd = t->parsed() ? "trim" : l->parsed() ? "linearise" : "modes";
+        return run(cmd, c);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e) == 0 ? 0 : 1;
+    } catch (const std::exception& e) {
+        std::cerr << "rotorsim: " << e.what() << "\n";
+        return 1;
+    }
+}
