@@ -45,7 +45,8 @@ constexpr double kCnVal[] = {0.0, -0.1, -0.1, 0.005, 0.0, -0.005, 0.1, 0.1, 0.0}
 }  // namespace
 
 double AngleTable::operator()(double angle_rad) const {
-    double a = std::remainder(angle_rad * kRadToDeg, 360.0);  // [-180, 180]
+    double a = angle_rad * kRadToDeg;
+    if (!(std::fabs(a) <= 180.0)) a = std::remainder(a, 360.0);  // [-180, 180] (remainder is exact there)
     if (a < degrees.front()) a += 360.0;
     if (a > degrees.back()) a -= 360.0;
     a = std::clamp(a, degrees.front(), degrees.back());

@@ -13,6 +13,13 @@ namespace {
 void require(bool ok, const char* what) {
     if (!ok) throw model::ModelError(std::string("LiftingSurfaceParameters: ") + what);
 }
+// std::remainder(a, 2 pi), skipping the call when a is already in [-pi, pi] (where remainder
+// returns a exactly: 2 pi is exactly twice the double pi, and the quotient rounds to 0 or, at
+// |a| = pi, to the even 0).
+double wrap_pi(double a) {
+    constexpr double pi = std::numbers::pi;
+    return std::fabs(a) <= pi ? a : std::remainder(a, 2.0 * pi);
+}
 }  // namespace
 
 LiftingSurface::LiftingSurface(const LiftingSurfaceParameters& p) : p_(p) {
@@ -28,7 +35,7 @@ LiftingSurface::LiftingSurface(const LiftingSurfaceParameters& p) : p_(p) {
 }
 
 SurfaceCoefficients LiftingSurface::coefficients(double alpha) const {
-    const double a = std::remainder(alpha, 2.0 * std::numbers::pi);  // [-pi, pi], odd in alpha
+    const double a = wrap_pi(alpha);  // [-pi, pi], odd in alpha
     const double abs_a = std::abs(a);
     double w;  // weight of the small-angle law (§4.5 smoothstep)
     if (abs_a <= p_.blend_start) {
@@ -58,12 +65,15 @@ LiftingSurfaceOutput LiftingSurface::evaluate(const AirframeState& s, double was
     const double uc = v.x(), wc = v[k];
     LiftingSurfaceOutput o;
     o.flow_angle = std::atan2(wc, uc);
-    o.alpha = std::remainder(o.flow_angle + p_.incidence - wash, 2.0 * std::numbers::pi);
+    o.alpha = wrap_pi(o.flow_angle + p_.incidence - wash);
     o.coefficients = coefficients(o.alpha);
     o.dynamic_pressure = 0.5 * s.density * (uc * uc + wc * wc);
     o.lift = o.dynamic_pressure * p_.area * o.coefficients.cl;
     o.drag = o.dynamic_pressure * p_.area * o.coefficients.cd;
-    const double cg = std::cos(o.flow_angle), sg = std::sin(o.flow_angle);
+    // cos, sin of the flow angle atan2(wc, uc) = (uc, wc)/|(uc, wc)| (exact identity; atan2's own
+    // convention at the origin, where the loads are zero anyway).
+    const double vn = std::sqrt(uc * uc + wc * wc);
+    const double cg = vn > 0.0 ? uc / vn : std::cos(o.flow_angle), sg = vn > 0.0 ? wc / vn : std::sin(o.flow_angle);
     Vec3 f = Vec3::Zero();
     f.x() = o.lift * sg - o.drag * cg;
     f[k] = -o.lift * cg - o.drag * sg;

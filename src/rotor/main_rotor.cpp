@@ -1,16 +1,25 @@
+// -fno-trapping-math for this file only (it must cover the inlined atan2 kernel too, hence before
+// the includes): lets GCC turn the selects of the element loop's atan2 kernel into vector blends,
+// so the first pass of the segment loop vectorises. It changes no computed value (no
+// reassociation, no contraction, signed zeros and NaN kept); it only stops GCC assuming that the
+// program reads the floating-point exception flags, which rotorsim never does.
+#pragma GCC optimize("no-trapping-math")
 #include "rotor/main_rotor.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
 
 #include "model/model.hpp"
+#include "rotor/fast_atan2.hpp"
 #include "rotor/tip_path_plane.hpp"
 
 namespace rotorsim::rotor {
 
 namespace {
 constexpr double pi = std::numbers::pi;
+constexpr std::size_t kChunk = 16;  // blade segments per pass of the element loop (stack buffers)
 
 void require(bool ok, const char* field, const char* why) {
     if (!ok) throw model::ModelError(std::string("MainRotorParameters.") + field + ": " + why);
@@ -122,6 +131,11 @@ MainRotorLoads MainRotor::loads(std::span<const double> x, const MainRotorContro
         const double beta = b0 + b1s * sp + b1c * cp;
         const double beta_dot = db0 + (db1s - Om * b1c) * sp + (db1c + Om * b1s) * cp;
         const double sb = std::sin(beta), cb = std::cos(beta);
+        out.blade_sin_psi[k] = sp;
+        out.blade_cos_psi[k] = cp;
+        out.blade_beta[k] = beta;
+        out.blade_sin_beta[k] = sb;
+        out.blade_cos_beta[k] = cb;
         const double pi_c = pR * cp - qR * sp, pi_s = pR * sp + qR * cp;
         const double theta_k = u.theta0 + u.theta1s * sp + u.theta1c * cp - tan_d3_ * beta;
 
@@ -134,23 +148,42 @@ MainRotorLoads MainRotor::loads(std::span<const double> x, const MainRotorContro
         const double kp = k3 * cb - k1 * sb * cp + k2 * sb * sp;
         const double vi0 = omR * l0, vi1 = Om * (l1s * sp + l1c * cp);  // v_i = vi0 + r vi1
 
+        // Segments in chunks: first the element kinematics and inflow angle for the whole chunk
+        // (no branches, so it vectorises), then the section coefficients and the sums in segment
+        // order (the same operations in the same order as one fused loop: identical results).
         double s_fn = 0, s_ft = 0, s_rfn = 0, s_rft = 0;
-        for (std::size_t j = 0; j < ns; ++j) {
-            const double rb = rb_[j];
-            const double vi = vi0 + r_[j] * vi1;
-            const double ut = at + rb * bt - vi * kt;
-            const double up = ap + rb * bp + vi * kp;
-            const double phi = std::atan2(up, ut);
-            const double uu = std::sqrt(ut * ut + up * up);
-            const SectionCoefficients co = section_coefficients(p_.section, theta_k + tw_[j] - phi, uu * inv_a);
-            // dL = q C_l, dD = q C_d with q = rho/2 U^2 c dr; cos(phi) = U_T/U, sin(phi) = U_P/U (§4.6).
-            const double qu = half_rho * c_dr_[j] * uu;
-            const double fn = qu * (co.lift * ut - co.drag * up);
-            const double ft = -qu * (co.lift * up + co.drag * ut);
-            s_fn += fn;
-            s_ft += ft;
-            s_rfn += rb * fn;
-            s_rft += rb * ft;
+        for (std::size_t j0 = 0; j0 < ns; j0 += kChunk) {
+            const std::size_t m = std::min(kChunk, ns - j0);
+            const double* const rbj = rb_.data() + j0;
+            const double* const rj = r_.data() + j0;
+            const double* const twj = tw_.data() + j0;
+            double ut_c[kChunk], up_c[kChunk], alpha_c[kChunk];
+            for (std::size_t i = 0; i < m; ++i) {
+                const double vi = vi0 + rj[i] * vi1;
+                const double ut = at + rbj[i] * bt - vi * kt;
+                const double up = ap + rbj[i] * bp + vi * kp;
+                ut_c[i] = ut;
+                up_c[i] = up;
+                alpha_c[i] = theta_k + twj[i] - accurate_atan2_regular(up, ut);  // phi = atan2(U_P, U_T)
+            }
+            for (std::size_t i = 0; i < m; ++i) {
+                const std::size_t j = j0 + i;
+                const double rb = rb_[j];
+                const double ut = ut_c[i], up = up_c[i];
+                // Zero, infinite or NaN velocity: std::atan2's own conventions.
+                const double alpha = accurate_atan2_is_regular(up, ut) ? alpha_c[i]
+                                                                       : theta_k + tw_[j] - std::atan2(up, ut);
+                const double uu = std::sqrt(ut * ut + up * up);
+                const SectionCoefficients co = section_coefficients(p_.section, alpha, uu * inv_a);
+                // dL = q C_l, dD = q C_d with q = rho/2 U^2 c dr; cos(phi) = U_T/U, sin(phi) = U_P/U (§4.6).
+                const double qu = half_rho * c_dr_[j] * uu;
+                const double fn = qu * (co.lift * ut - co.drag * up);
+                const double ft = -qu * (co.lift * up + co.drag * ut);
+                s_fn += fn;
+                s_ft += ft;
+                s_rfn += rb * fn;
+                s_rft += rb * ft;
+            }
         }
         // Blade sums: Delta F = f_n e_n + f_t e_t, moment rho x Delta F with rho = e e_0 + r_b e_r.
         fx += sb * cp * s_fn + sp * s_ft;
@@ -216,17 +249,16 @@ void MainRotor::state_derivatives(std::span<const double> x, const MainRotorLoad
     const double pR = l.omega_rotor.x(), qR = l.omega_rotor.y(), rR = l.omega_rotor.z();
     const double om_rel = Om - rR;
 
-    const double b0 = x[beta0], b1s = x[beta1s], b1c = x[beta1c];
+    const double b1s = x[beta1s], b1c = x[beta1c];
     const double db0 = x[beta0_dot], db1s = x[beta1s_dot], db1c = x[beta1c_dot];
-    const double s1 = std::sin(x[psi1]), c1 = std::cos(x[psi1]);
     const double inv_i = 1.0 / p_.flap_inertia;
 
     double sum0 = 0, sum_s = 0, sum_c = 0;
     for (int k = 0; k < nb; ++k) {
-        const double sp = s1 * blade_c_[k] + c1 * blade_s_[k];
-        const double cp = c1 * blade_c_[k] - s1 * blade_s_[k];
-        const double beta = b0 + b1s * sp + b1c * cp;
-        const double sb = std::sin(beta), cb = std::cos(beta);
+        // Azimuth and flap trigonometry of blade k, as loads() computed them from the same x.
+        const double sp = l.blade_sin_psi[k], cp = l.blade_cos_psi[k];
+        const double beta = l.blade_beta[k];
+        const double sb = l.blade_sin_beta[k], cb = l.blade_cos_beta[k];
         const double pi_c = pR * cp - qR * sp, pi_s = pR * sp + qR * cp;
         const double acc = pdR * sp + qdR * cp;
         // (F1), §4.7.

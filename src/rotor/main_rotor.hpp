@@ -56,6 +56,8 @@ struct MainRotorLoads {
     bool wake_skew_clipped = false;        // chi > chi_max: Pitt-Peters outside its range (CHOICE 13)
     // Carried from loads() to state_derivatives() (valid for the same state vector only):
     std::array<double, kMaxBlades> flap_moment{};  // M_a,k, aerodynamic flap moment about each hinge
+    std::array<double, kMaxBlades> blade_sin_psi{}, blade_cos_psi{};    // sin, cos of blade k's azimuth
+    std::array<double, kMaxBlades> blade_beta{}, blade_sin_beta{}, blade_cos_beta{};  // its flap angle
     Eigen::Vector3d omega_rotor{0, 0, 0};          // (p_R, q_R, r_R)
     MassFlow mass_flow{};
 };

@@ -39,8 +39,17 @@ void inflow_derivatives(const InflowParameters& p, const MassFlow& f, double ome
     lambda_dot.setZero();
     switch (p.model) {
         case InflowModel::pitt_peters_nonuniform: {
-            const Eigen::Matrix3d l_inv = pitt_peters_gain_matrix(f).inverse();
-            Eigen::Vector3d v = l_inv * lambda;
+            // v = L_Lambda^-1 lambda in closed form (exact algebra, no 3x3 inverse per call):
+            // L_Lambda = T^T L_PP T with T orthogonal, so L_Lambda^-1 = T^T L_PP^-1 T, and L_PP is
+            // block diagonal: the scalar 2 (1 + zeta^2) and the (0, 2) block [0.5 -k; k 2 (1 - zeta^2)].
+            const double zeta = std::tan(0.5 * f.wake_skew);
+            const double k = 15.0 * std::numbers::pi / 64.0 * zeta;
+            const double l00 = 0.5, l11 = 2.0 * (1.0 + zeta * zeta), l22 = 2.0 * (1.0 - zeta * zeta);
+            const double cl = std::cos(f.sideslip), sl = std::sin(f.sideslip);
+            const double w0 = lambda(0), w1 = cl * lambda(1) + sl * lambda(2), w2 = -sl * lambda(1) + cl * lambda(2);
+            const double inv_det = 1.0 / (l00 * l22 + k * k);
+            const double u0 = (l22 * w0 + k * w2) * inv_det, u1 = w1 / l11, u2 = (l00 * w2 - k * w0) * inv_det;
+            Eigen::Vector3d v(u0, cl * u1 - sl * u2, sl * u1 + cl * u2);
             v(0) *= f.nu0;
             v(1) *= f.nu1;
             v(2) *= f.nu1;

@@ -1,0 +1,83 @@
+// Cost of one full-vehicle derivative evaluation (HelicopterModel::derivatives) of the built-in
+// Puma in hover-like conditions (collective 0.26 rad, tail collective 0.15 rad, no ground contact),
+// and of the main rotor alone (MainRotor::loads + state_derivatives on the same state). Reports
+// microseconds per evaluation and the implied real-time factor on one core for RK4 (4 evaluations
+// per step) at the model's azimuth_steps (default 200) steps per rotor revolution.
+// The "Time" column is microseconds per evaluation; x_realtime is the real-time factor (Google
+// Benchmark prints it as a rate, "/s"). Usage: bench_helicopter_eval [--benchmark_repetitions=N ...]
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <numbers>
+#include <vector>
+
+#include "vehicle/helicopter_model.hpp"
+
+namespace {
+
+using rotorsim::vehicle::HelicopterModel;
+
+HelicopterModel make_puma() {
+    HelicopterModel m(rotorsim::vehicle::builtin_configuration("puma"));
+    m.collective = 0.26;
+    m.tail_collective = 0.15;
+    m.contact_mode = 0;
+    m.initialize(0);
+    return m;
+}
+
+// Derivative evaluations per simulated second: RK4 (4 per step) at 2 pi / (Omega N) per step.
+double evaluations_per_second(const HelicopterModel& m) { return 4.0 / m.fixed_step(); }
+
+void BM_PumaDerivatives(benchmark::State& st) {
+    const HelicopterModel m = make_puma();
+    std::vector<double> x(m.state_size()), xdot(m.state_size());
+    m.initial_state(x);
+    for (auto _ : st) {
+        m.derivatives(0.0, x, xdot);
+        benchmark::DoNotOptimize(xdot.data());
+        benchmark::ClobberMemory();
+    }
+    // Real-time factor on one core = 1 s / (evaluations per simulated second x time per evaluation).
+    st.counters["x_realtime"] = benchmark::Counter(1.0 / evaluations_per_second(m),
+                                                   benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_PumaDerivatives)->Unit(benchmark::kMicrosecond);
+
+void BM_PumaMainRotor(benchmark::State& st) {
+    const HelicopterModel m = make_puma();
+    std::vector<double> x(m.state_size()), xdot(m.state_size());
+    m.initial_state(x);
+    // The rotor's inputs as the vehicle builds them (one evaluation gives the air state).
+    const HelicopterModel::Evaluation e = m.evaluate(x, xdot);
+    const rotorsim::rotor::MainRotor rotor(m.configuration().main_rotor);
+    const std::size_t nr = rotor.state_count();
+    const std::span<const double> xr(x.data() + HelicopterModel::kRotorOffset, nr);
+    const std::span<double> xdr(xdot.data() + HelicopterModel::kRotorOffset, nr);
+    const rotorsim::rotor::MainRotorControls u{m.collective, m.longitudinal_cyclic, m.lateral_cyclic};
+    const Eigen::Vector3d omega_dot(xdot[3], xdot[4], xdot[5]);
+    for (auto _ : st) {
+        const rotorsim::rotor::MainRotorLoads l = rotor.loads(xr, u, e.air);
+        rotor.state_derivatives(xr, l, omega_dot, xdr);
+        benchmark::DoNotOptimize(xdot.data());
+        benchmark::ClobberMemory();
+    }
+}
+BENCHMARK(BM_PumaMainRotor)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    {
+        const HelicopterModel m = make_puma();
+        std::printf("Puma: %d segments, %d azimuth steps/rev, RK4 -> %.0f derivative evaluations per "
+                    "simulated second; 200x real time needs <= %.3f us per evaluation\n",
+                    m.segments, m.azimuth_steps, evaluations_per_second(m),
+                    1e6 / (200.0 * evaluations_per_second(m)));
+    }
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
