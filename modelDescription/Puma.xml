@@ -129,6 +129,30 @@
       description="Ground plane altitude (contact_mode 1)">
       <Real unit="m" start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="start_trimmed" valueReference="26" causality="parameter" variability="fixed"
+      description="Trim at initialization and start from the full trimmed state (controls, attitude, rotor and inflow states)">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="trim_speed" valueReference="27" causality="parameter" variability="fixed"
+      description="Trim airspeed">
+      <Real unit="m/s" displayUnit="kt" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="trim_flight_path_angle" valueReference="28" causality="parameter" variability="fixed"
+      description="Trim flight-path angle, &gt; 0 climbing">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="trim_track_angle" valueReference="29" causality="parameter" variability="fixed"
+      description="Trim track angle from the body x axis: 0 forward, 90 deg sideward to starboard, 180 deg rearward">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="trim_revolution_average" valueReference="31" causality="parameter" variability="fixed"
+      description="Trim the blade-passage mean of the derivatives (no drift from the trim) instead of their value at psi1 = 0">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="trim_turn_rate" valueReference="30" causality="parameter" variability="fixed"
+      description="Trim heading rate of a steady turn, &gt; 0 to starboard">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="collective" valueReference="100" causality="input" variability="continuous"
       description="Main-rotor collective pitch theta0 (at r = 0)">
       <Real unit="rad" displayUnit="deg" start="0"/>
@@ -397,6 +421,38 @@
       description="Tail rotor in the vortex-ring region: momentum solution not unique (spec 6.2)">
       <Boolean/>
     </ScalarVariable>
+    <ScalarVariable name="trim_collective" valueReference="270" causality="output" variability="discrete"
+      description="Trimmed collective (constant after initialization)">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="trim_longitudinal_cyclic" valueReference="271" causality="output" variability="discrete"
+      description="Trimmed longitudinal cyclic theta1s">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="trim_lateral_cyclic" valueReference="272" causality="output" variability="discrete"
+      description="Trimmed lateral cyclic theta1c">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="trim_tail_collective" valueReference="273" causality="output" variability="discrete"
+      description="Trimmed tail-rotor collective">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="trim_roll" valueReference="274" causality="output" variability="discrete"
+      description="Trimmed roll angle">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="trim_pitch" valueReference="275" causality="output" variability="discrete"
+      description="Trimmed pitch angle">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="trim_residual" valueReference="276" causality="output" variability="discrete"
+      description="Largest weighted derivative residual the trim reached">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="trim_iterations" valueReference="277" causality="output" variability="discrete"
+      description="Newton iterations of the start trim">
+      <Integer/>
+    </ScalarVariable>
     <ScalarVariable name="pitt_peters_outside_range" valueReference="262" causality="output" variability="discrete"
       description="Main-rotor wake skew beyond the Pitt-Peters range (clipped)">
       <Boolean/>
@@ -404,12 +460,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies=""/>
       <Unknown index="51" dependencies=""/>
       <Unknown index="52" dependencies=""/>
       <Unknown index="53" dependencies=""/>
@@ -430,12 +480,12 @@
       <Unknown index="68" dependencies=""/>
       <Unknown index="69" dependencies=""/>
       <Unknown index="70" dependencies=""/>
-      <Unknown index="71"/>
-      <Unknown index="72"/>
-      <Unknown index="73"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
       <Unknown index="77"/>
       <Unknown index="78"/>
       <Unknown index="79"/>
@@ -453,14 +503,22 @@
       <Unknown index="91"/>
       <Unknown index="92"/>
       <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
+      <Unknown index="102" dependencies=""/>
+      <Unknown index="103" dependencies=""/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies=""/>
+      <Unknown index="106" dependencies=""/>
+      <Unknown index="107"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
       <Unknown index="51"/>
       <Unknown index="52"/>
       <Unknown index="53"/>
@@ -504,6 +562,20 @@
       <Unknown index="91"/>
       <Unknown index="92"/>
       <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -8,8 +8,8 @@ namespace rotorsim::fmu {
 const FmuDefinition& fmu_definition() {
     static const FmuDefinition definition{
         "Bo105", "{8b6e1f27-3c94-4d0a-b5e8-2f7a9c1d6e40}",
-        [](const std::string&) { return std::make_unique<vehicle::HelicopterModel>(vehicle::builtin_configuration("bo105")); },
-        [](model::Model& m, VariableTable& t) { bind_helicopter_variables(static_cast<vehicle::HelicopterModel&>(m), t); }};
+        [](const std::string&) { return std::make_unique<analysis::TrimmedHelicopterModel>(vehicle::builtin_configuration("bo105")); },
+        [](model::Model& m, VariableTable& t) { bind_helicopter_variables(static_cast<analysis::TrimmedHelicopterModel&>(m), t); }};
     return definition;
 }
 

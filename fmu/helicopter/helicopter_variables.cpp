@@ -2,7 +2,7 @@
 
 namespace rotorsim::fmu {
 
-void bind_helicopter_variables(vehicle::HelicopterModel& m, VariableTable& t) {
+void bind_helicopter_variables(analysis::TrimmedHelicopterModel& m, VariableTable& t) {
     using C = Causality;
     using V = Variability;
     // ---- parameters (fixed: they shape the model at initialization) ----
@@ -34,6 +34,17 @@ void bind_helicopter_variables(vehicle::HelicopterModel& m, VariableTable& t) {
     t.integer(24, "contact_mode", m.contact_mode, C::parameter, V::fixed)
         .describe("Landing-gear contact: 0 none, 1 flat ground at ground_altitude, 2 moving deck from the deck inputs");
     t.real(25, "ground_altitude", m.ground_altitude, C::parameter, V::fixed).describe("Ground plane altitude (contact_mode 1)", "m");
+    t.boolean(26, "start_trimmed", m.start_trimmed, C::parameter, V::fixed)
+        .describe("Trim at initialization and start from the full trimmed state (controls, attitude, rotor and inflow states)");
+    t.real(27, "trim_speed", m.trim_speed, C::parameter, V::fixed).describe("Trim airspeed", "m/s", "kt");
+    t.real(28, "trim_flight_path_angle", m.trim_flight_path_angle, C::parameter, V::fixed)
+        .describe("Trim flight-path angle, > 0 climbing", "rad", "deg");
+    t.real(29, "trim_track_angle", m.trim_track_angle, C::parameter, V::fixed)
+        .describe("Trim track angle from the body x axis: 0 forward, 90 deg sideward to starboard, 180 deg rearward", "rad", "deg");
+    t.boolean(31, "trim_revolution_average", m.trim_revolution_average, C::parameter, V::fixed)
+        .describe("Trim the blade-passage mean of the derivatives (no drift from the trim) instead of their value at psi1 = 0");
+    t.real(30, "trim_turn_rate", m.trim_turn_rate, C::parameter, V::fixed)
+        .describe("Trim heading rate of a steady turn, > 0 to starboard", "rad/s", "deg/s");
 
     // ---- inputs ----
     t.real(100, "collective", m.collective, C::input).describe("Main-rotor collective pitch theta0 (at r = 0)", "rad", "deg");
@@ -116,6 +127,18 @@ void bind_helicopter_variables(vehicle::HelicopterModel& m, VariableTable& t) {
     t.integer(260, "contact_points", m.contact_points, C::output).describe("Gear points in contact");
     t.boolean(261, "tail_rotor_vortex_ring", m.tail_rotor_vortex_ring, C::output)
         .describe("Tail rotor in the vortex-ring region: momentum solution not unique (spec 6.2)");
+    auto trim_out = [&](fmi2ValueReference vr, const char* name, double& value, const char* text, const char* unit,
+                        const char* display = "") {
+        t.real(vr, name, value, C::output, V::discrete).describe(text, unit, display).states_only();
+    };
+    trim_out(270, "trim_collective", m.trim_collective, "Trimmed collective (constant after initialization)", "rad", "deg");
+    trim_out(271, "trim_longitudinal_cyclic", m.trim_longitudinal_cyclic, "Trimmed longitudinal cyclic theta1s", "rad", "deg");
+    trim_out(272, "trim_lateral_cyclic", m.trim_lateral_cyclic, "Trimmed lateral cyclic theta1c", "rad", "deg");
+    trim_out(273, "trim_tail_collective", m.trim_tail_collective, "Trimmed tail-rotor collective", "rad", "deg");
+    trim_out(274, "trim_roll", m.trim_roll, "Trimmed roll angle", "rad", "deg");
+    trim_out(275, "trim_pitch", m.trim_pitch, "Trimmed pitch angle", "rad", "deg");
+    trim_out(276, "trim_residual", m.trim_residual, "Largest weighted derivative residual the trim reached", "1");
+    t.integer(277, "trim_iterations", m.trim_iterations, C::output).describe("Newton iterations of the start trim").states_only();
     t.boolean(262, "pitt_peters_outside_range", m.pitt_peters_outside_range, C::output)
         .describe("Main-rotor wake skew beyond the Pitt-Peters range (clipped)");
 }

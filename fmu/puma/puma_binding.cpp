@@ -8,8 +8,8 @@ namespace rotorsim::fmu {
 const FmuDefinition& fmu_definition() {
     static const FmuDefinition definition{
         "Puma", "{5d2a8c41-7e3b-4f96-a0d5-9b1c6e2f4a73}",
-        [](const std::string&) { return std::make_unique<vehicle::HelicopterModel>(vehicle::builtin_configuration("puma")); },
-        [](model::Model& m, VariableTable& t) { bind_helicopter_variables(static_cast<vehicle::HelicopterModel&>(m), t); }};
+        [](const std::string&) { return std::make_unique<analysis::TrimmedHelicopterModel>(vehicle::builtin_configuration("puma")); },
+        [](model::Model& m, VariableTable& t) { bind_helicopter_variables(static_cast<analysis::TrimmedHelicopterModel&>(m), t); }};
     return definition;
 }
 

@@ -69,5 +69,67 @@ TEST_P(HelicopterFmu, lands_on_the_ground_under_its_own_weight_and_rests_on_its_
     fmu->api().FreeInstance(c);
 }
 
+TEST_P(HelicopterFmu, starts_trimmed_and_holds_the_trim_for_five_seconds) {
+    // Issue 4: with the trimmed controls held, 5 s stay within 0.2 m/s and 0.2 deg of the trim
+    // (no start-up transient). Puma from hover to 70 m/s; Bo105 to 60 m/s: beyond that the model
+    // Bo105 has an aperiodic pitch divergence (time to double 0.65 s at 70 m/s; no rotor wake on
+    // the tailplane, spec §12) that leaves 0.2 deg within 5 s from any residual at all; its growth
+    // rate is checked against the linear model in tests/unit/trimmed_start.
+    const std::vector<double> speeds = std::string(GetParam()) == "Puma" ? std::vector<double>{0.0, 20.0, 40.0, 70.0}
+                                                                         : std::vector<double>{0.0, 20.0, 40.0, 60.0};
+    for (double speed : speeds) {
+        fmi2Component c = fmu->instantiate();
+        const fmi2ValueReference sp = fmu->vr("trim_speed"), alt = fmu->vr("initial_altitude");
+        const double altitude = 500.0;
+        fmu->api().SetReal(c, &sp, 1, &speed);
+        fmu->api().SetReal(c, &alt, 1, &altitude);
+        ASSERT_EQ(initialize(fmu->api(), c, {}), fmi2OK) << fmu->log_text();
+        const std::vector<fmi2ValueReference> out = {fmu->vr("u"), fmu->vr("v"), fmu->vr("w"), fmu->vr("roll"),
+                                                     fmu->vr("pitch"), fmu->vr("heading"), fmu->vr("airspeed")};
+        std::vector<double> start(out.size());
+        fmu->api().GetReal(c, out.data(), out.size(), start.data());
+        EXPECT_NEAR(start[6], speed, 1e-6) << "the trim is at the requested airspeed";
+        const auto rows = run_steps(fmu->api(), c, 0.0, 0.01, 500, out);
+        double worst_speed = 0, worst_angle = 0;
+        for (const auto& row : rows) {
+            for (int i = 0; i < 3; ++i) worst_speed = std::max(worst_speed, std::abs(row[i] - start[i]));
+            for (int i = 3; i < 6; ++i) worst_angle = std::max(worst_angle, std::abs(row[i] - start[i]));
+        }
+        EXPECT_LT(worst_speed, 0.2) << GetParam() << " at " << speed << " m/s";
+        EXPECT_LT(worst_angle * 180 / M_PI, 0.2) << GetParam() << " at " << speed << " m/s";
+        std::printf("%s at %4.0f m/s: max deviation over 5 s %.4f m/s, %.4f deg\n", GetParam(), speed, worst_speed,
+                    worst_angle * 180 / M_PI);
+        fmu->api().FreeInstance(c);
+    }
+}
+
+TEST_P(HelicopterFmu, trimmed_controls_are_outputs_and_the_inputs_start_at_them) {
+    fmi2Component c = fmu->instantiate();
+    const fmi2ValueReference sp = fmu->vr("trim_speed");
+    const double speed = 30.0;
+    fmu->api().SetReal(c, &sp, 1, &speed);
+    ASSERT_EQ(initialize(fmu->api(), c, {}), fmi2OK);
+    const std::vector<fmi2ValueReference> trim = {fmu->vr("trim_collective"), fmu->vr("trim_longitudinal_cyclic"),
+                                                  fmu->vr("trim_lateral_cyclic"), fmu->vr("trim_tail_collective")};
+    const std::vector<fmi2ValueReference> inputs = {fmu->vr("collective"), fmu->vr("longitudinal_cyclic"),
+                                                    fmu->vr("lateral_cyclic"), fmu->vr("tail_collective")};
+    std::vector<double> a(4), b(4);
+    fmu->api().GetReal(c, trim.data(), 4, a.data());
+    fmu->api().GetReal(c, inputs.data(), 4, b.data());
+    EXPECT_EQ(a, b);
+    EXPECT_GT(a[0], 0.1) << "a collective of several degrees";
+    fmu->api().FreeInstance(c);
+}
+
+TEST_P(HelicopterFmu, a_trim_that_cannot_converge_refuses_initialization_with_the_reason) {
+    fmi2Component c = fmu->instantiate();
+    const fmi2ValueReference sp = fmu->vr("trim_speed");
+    const double too_fast = 150.0;  // far beyond either aircraft's envelope (retreating-blade stall)
+    fmu->api().SetReal(c, &sp, 1, &too_fast);
+    EXPECT_EQ(initialize(fmu->api(), c, {}), fmi2Error);
+    EXPECT_NE(fmu->log_text().find("trim"), std::string::npos) << fmu->log_text();
+    fmu->api().FreeInstance(c);
+}
+
 INSTANTIATE_TEST_SUITE_P(Helicopters, HelicopterFmu, testing::Values("Puma", "Bo105"),
                          [](const auto& info) { return std::string(info.param); });
