@@ -1,6 +1,7 @@
 #include "analysis/helicopter_linearise.hpp"
 
 #include <cmath>
+#include <numbers>
 
 #include "math/rotation.hpp"
 
@@ -49,7 +50,19 @@ HelicopterLinearisation linearise_helicopter(HelicopterModel& m, const TrimResul
         x[ro] = t.state[ro];
         for (int i = 0; i < n_rotor; ++i) x[ro + 1 + static_cast<std::size_t>(i)] = xl(9 + i);
         m.collective = ul(0), m.longitudinal_cyclic = ul(1), m.lateral_cyclic = ul(2), m.tail_collective = ul(3);
-        m.derivatives(0.0, x, xdot);
+        if (o.revolution_average_samples > 0) {
+            const double passage = 2.0 * std::numbers::pi / m.configuration().main_rotor.blade_count;
+            std::vector<double> sum(n_full, 0.0);
+            for (int k = 0; k < o.revolution_average_samples; ++k) {
+                x[ro] = t.state[ro] + passage * k / o.revolution_average_samples;
+                m.derivatives(0.0, x, xdot);
+                for (std::size_t i = 0; i < n_full; ++i) sum[i] += xdot[i] / o.revolution_average_samples;
+            }
+            x[ro] = t.state[ro];
+            xdot = sum;
+        } else {
+            m.derivatives(0.0, x, xdot);
+        }
         const Eigen::Vector3d er = math::euler_rates_from_body_rates(e, Eigen::Vector3d(xl(5), xl(2), xl(7)));
         d.resize(n);
         d << xdot[0], xdot[2], xdot[4], er.y(), xdot[1], xdot[3], er.x(), xdot[5], er.z();

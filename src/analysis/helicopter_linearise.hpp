@@ -34,6 +34,9 @@ struct HelicopterLinearisationOptions {
     double control_step = 0.25 * 3.14159265358979323846 / 180.0;  // rad
     double flap_step = 1e-3, flap_rate_step = 1e-2, inflow_step = 1e-3;
     bool one_sided = false;          // forward differences everywhere (for non-smooth points)
+    // 0: derivatives at the trim's psi1; n > 0: averaged over n azimuths of one blade passage
+    // (the thesis's av_data), the linear model of the mean motion (pair with a trim of the same option).
+    int revolution_average_samples = 0;
 };
 
 struct HelicopterLinearisation {

@@ -37,7 +37,8 @@ struct Restore {
 
 class TrimProblem {
 public:
-    TrimProblem(HelicopterModel& m, const FlightCondition& fc) : m_(m), fc_(fc) {
+    TrimProblem(HelicopterModel& m, const FlightCondition& fc, int average_samples)
+        : m_(m), fc_(fc), samples_(average_samples) {
         nr_ = m.tail_inflow_index() - HelicopterModel::kRotorOffset;
         layout_.n_inflow = static_cast<int>(nr_) - 7;
         x_.assign(m.state_size(), 0.0);
@@ -79,6 +80,18 @@ public:
         set_controls(z);
         state(z);
         m_.derivatives(0.0, x_, xdot_);
+        if (samples_ > 0) {
+            // Blade-passage mean: same states, psi1 over one passage.
+            const double passage = 2.0 * std::numbers::pi / m_.configuration().main_rotor.blade_count;
+            sum_.assign(xdot_.size(), 0.0);
+            for (int k = 0; k < samples_; ++k) {
+                x_[HelicopterModel::kRotorOffset] = fc_.psi1 + passage * k / samples_;
+                m_.derivatives(0.0, x_, xdot_);
+                for (std::size_t i = 0; i < sum_.size(); ++i) sum_[i] += xdot_[i] / samples_;
+            }
+            x_[HelicopterModel::kRotorOffset] = fc_.psi1;
+            xdot_ = sum_;
+        }
         f.resize(n());
         for (int i = 0; i < 6; ++i) f(i) = xdot_[static_cast<std::size_t>(i)];
         const double* rd = xdot_.data() + HelicopterModel::kRotorOffset;
@@ -126,8 +139,9 @@ private:
     FlightCondition fc_;
     std::size_t nr_ = 0;
     Layout layout_;
-    std::vector<double> x_, xdot_;
+    std::vector<double> x_, xdot_, sum_;
     double omega_ = 1.0, omega_t_ = 1.0;
+    int samples_ = 0;
 };
 
 std::string describe(const FlightCondition& fc) {
@@ -152,7 +166,7 @@ Eigen::Vector3d trim_body_velocity(double V, double g, double c, double phi, dou
 TrimResult trim(HelicopterModel& m, const FlightCondition& fc, const TrimOptions& o) {
     Restore<int> contact(m.contact_mode);
     m.contact_mode = static_cast<int>(vehicle::ContactMode::none);
-    TrimProblem prob(m, fc);
+    TrimProblem prob(m, fc, o.revolution_average_samples);
     const int n = prob.n();
     const Layout& lay = prob.layout();
 
@@ -256,6 +270,8 @@ TrimResult trim(HelicopterModel& m, const FlightCondition& fc, const TrimOptions
     std::ostringstream s;
     if (nr.converged) {
         s << "trim converged at " << describe(fc) << " in " << nr.iterations << " iterations; " << nr.message;
+        if (o.revolution_average_samples > 0)
+            s << " (blade-passage mean of " << o.revolution_average_samples << " azimuths)";
         if (res.tail_rotor_vortex_ring)
             s << "; WARNING: tail rotor in the vortex-ring region (" << (res.tail_rotor_lower_branch ? "lower" : "normal")
               << " branch, mu_n = " << res.tail_mu_n << ", lambda_T = " << res.lambda_tail

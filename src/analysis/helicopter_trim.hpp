@@ -17,7 +17,8 @@
 //
 // Periodic (N_b/rev) content: the rotor is evaluated at the actual blade azimuths, so at a FIXED
 // first-blade azimuth psi1 (a flight-condition parameter) the instantaneous derivatives can be
-// made exactly zero; that is what this trim does (no revolution averaging). The trim therefore
+// made exactly zero; that is what this trim does by default. Option
+// TrimOptions::revolution_average_samples trims the blade-passage mean instead (see there). The trim therefore
 // depends on psi1 with period 2 pi / N_b (spec §10: below 1e-4 deg in hover, tenths of a degree at
 // 60-80 m/s), and a simulation started from it has zero derivatives at t = 0 and an N_b/rev
 // oscillation of that size afterwards.
@@ -59,6 +60,12 @@ struct TrimOptions {
     int max_iterations = 40;
     double max_angle_step = 3.0 * 3.14159265358979323846 / 180.0;  // per Newton step, rad
     bool throw_on_failure = true;        // false: return converged = false with the message
+    // 0: trim the instantaneous derivatives at the condition's psi1 (default; the spec's oracles).
+    // n > 0: trim the derivatives averaged over one blade passage (n equally spaced psi1 from the
+    // condition's psi1 on, same states), so that the MEAN motion of a simulation started from the
+    // trim has no acceleration (no drift; the N_b/rev oscillation about it remains). Use this to
+    // start a time simulation at speed: at fixed psi1 the Puma drifts about 2 deg in 5 s at 40 m/s.
+    int revolution_average_samples = 0;
     const TrimResult* initial = nullptr; // warm start (continuation): a previous trim
     // Cold-start guess (rad), used when `initial` is null: the spec §10 hover guess.
     double guess_collective = 14.0 * 3.14159265358979323846 / 180.0;

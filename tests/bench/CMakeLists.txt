@@ -33,3 +33,7 @@ target_include_directories(bench_puma_fmu PRIVATE ${CMAKE_SOURCE_DIR}/tests/fmu)
 target_link_libraries(bench_puma_fmu PRIVATE rotorsim rotorsim_modeldesc rotorsim_fmi2_headers PkgConfig::LIBZIP ${CMAKE_DL_LIBS})
 target_compile_definitions(bench_puma_fmu PRIVATE ROTORSIM_PUMA_FMU="${ROTORSIM_FMU_DIR}/Puma.fmu")
 add_dependencies(bench_puma_fmu Puma_fmu)
+
+# Puma trim sweep, 41 points 0-80 m/s (issue 4 goal: under 1 s).
+rotorsim_add_bench(bench_trim_sweep bench_trim_sweep.cpp)
+target_link_libraries(bench_trim_sweep PRIVATE rotorsim)
