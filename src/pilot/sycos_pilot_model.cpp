@@ -1,0 +1,130 @@
+#include "pilot/sycos_pilot_model.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+namespace rotorsim::pilot {
+
+SycosPilotModel::SycosPilotModel(std::string resource_dir) : resource_dir_(std::move(resource_dir)) {}
+
+void SycosPilotModel::initialize(double start_time) {
+    start_time_ = time_ = start_time;
+    std::string path = linear_model_file;
+    if (path.empty()) {
+        if (resource_dir_.empty())
+            throw model::ModelError("linear_model_file: empty and no resources folder to find puma_20mps.linear in");
+        path = (std::filesystem::path(resource_dir_) / "puma_20mps.linear").string();
+    }
+    LinearModelData lin;
+    try {
+        lin = read_linear_model(path);
+    } catch (const std::exception& e) {
+        throw model::ModelError(std::string("linear_model_file: ") + e.what());
+    }
+    try {
+        profile_ = std::make_unique<ApproachProfile>(profile);
+    } catch (const std::exception& e) {
+        throw model::ModelError(e.what());
+    }
+    const auto r0 = profile_->at(0.0);
+    try {
+        controller_ = std::make_unique<SycosController>(
+            lin, gains, Eigen::Vector3d(r0.velocity[0], r0.velocity[1], r0.velocity[2]));
+    } catch (const std::exception& e) {
+        throw model::ModelError(std::string("SYCOS pilot: ") + e.what());
+    }
+    const auto& inv = controller_->inverse();
+    const auto& ev = inv.constrained_eigenvalues();
+    const double scale = std::abs(ev.back());
+    zero_eigenvalue_count = 0;
+    for (std::size_t i = 0; i < 9; ++i) {
+        eigen_real[i] = ev[i].real(), eigen_imag[i] = ev[i].imag();
+        if (std::abs(ev[i]) < 1e-8 * scale) zero_eigenvalue_count += 1;
+    }
+    dbar_condition = inv.dbar_condition();
+    linearisation_speed = lin.speed;
+    eigenvalue_report = inv.eigenvalue_report();
+    const auto& d = profile_->derived();
+    phase1_end = start_time + d.t_phase1_end;
+    phase2_start = start_time + d.t_phase2_start;
+    phase2_end = start_time + d.t_phase2_end;
+    phase3_start = start_time + d.t_phase3_start;
+    phase3_end = start_time + d.t_phase3_end;
+    descent_height = d.descent_height;
+    delta_collective = delta_longitudinal_cyclic = delta_lateral_cyclic = delta_tail_collective = 0;
+    set_reference_outputs(start_time);
+}
+
+void SycosPilotModel::set_reference_outputs(double t) {
+    const double tr = t - start_time_;
+    ReferenceSample r;
+    if (follow_deck_motion) {
+        // The spot inputs are in the earth frame of the ship; the profile's origin is the helicopter start.
+        r = follow_deck(*profile_, tr, {spot_north - initial_north, spot_east - initial_east, spot_down},
+                        {spot_velocity_north, spot_velocity_east, spot_velocity_down});
+    } else {
+        r = profile_->at(tr);
+    }
+    reference_north = r.position[0] + initial_north;
+    reference_east = r.position[1] + initial_east;
+    reference_down = r.position[2];
+    reference_velocity_north = r.velocity[0];
+    reference_velocity_east = r.velocity[1];
+    reference_velocity_down = r.velocity[2];
+    reference_heading = r.heading;
+    reference_heading_rate = r.heading_rate;
+    phase = r.phase;
+}
+
+void SycosPilotModel::update_outputs(double t, std::span<const double>) {
+    (void)t;
+    collective = trim_collective + delta_collective;
+    longitudinal_cyclic = trim_longitudinal_cyclic + delta_longitudinal_cyclic;
+    lateral_cyclic = trim_lateral_cyclic + delta_lateral_cyclic;
+    tail_collective = trim_tail_collective + delta_tail_collective;
+}
+
+void SycosPilotModel::end_of_step(double t0, double t1, std::span<double>) {
+    const double h = gains.step;
+    const double n = (t1 - t0) / h;
+    const long steps = std::lround(n);
+    if (steps < 1 || std::abs(n - static_cast<double>(steps)) > 1e-6 * std::max(1.0, n))
+        throw model::ModelError("communication step " + std::to_string(t1 - t0) +
+                                " s is not a multiple of controller_step " + std::to_string(h) + " s");
+    PilotMeasurement y;
+    y.position = Eigen::Vector3d(position_north, position_east, position_down);
+    y.velocity = Eigen::Vector3d(velocity_north, velocity_east, velocity_down);
+    y.heading = heading, y.heading_rate = heading_rate, y.yaw_rate = yaw_rate;
+    for (long k = 0; k < steps; ++k) {
+        const double t = t0 + static_cast<double>(k) * h;
+        set_reference_outputs(t);
+        PilotReference ref;
+        ref.position = Eigen::Vector3d(reference_north, reference_east, reference_down);
+        ref.velocity = Eigen::Vector3d(reference_velocity_north, reference_velocity_east, reference_velocity_down);
+        ref.heading = reference_heading, ref.heading_rate = reference_heading_rate;
+        const Eigen::Vector4d du = controller_->step(y, ref);
+        delta_collective = du(0), delta_longitudinal_cyclic = du(1), delta_lateral_cyclic = du(2),
+        delta_tail_collective = du(3);
+    }
+    for (double v : {delta_collective, delta_longitudinal_cyclic, delta_lateral_cyclic, delta_tail_collective})
+        if (!std::isfinite(v))
+            throw model::ModelError("SYCOS pilot: control increment is not finite at t = " + std::to_string(t1) + " s");
+    const auto& c = *controller_;
+    correction_north = c.velocity_correction()(0), correction_east = c.velocity_correction()(1),
+    correction_down = c.velocity_correction()(2);
+    error_velocity_north = c.error()(0), error_velocity_east = c.error()(1), error_velocity_down = c.error()(2),
+    error_heading_rate = c.error()(3);
+    command_north = c.command()(0), command_east = c.command()(1), command_down = c.command()(2),
+    command_heading = c.command()(3);
+    heading_pid = c.heading_control();
+    time_ = t1;
+    set_reference_outputs(t1);
+}
+
+void SycosPilotModel::archive(model::StateArchive& ar) {
+    ar.io(time_);
+    ar.io(delta_collective), ar.io(delta_longitudinal_cyclic), ar.io(delta_lateral_cyclic), ar.io(delta_tail_collective);
+    if (controller_) controller_->archive(ar);
+}
+
+}  // namespace rotorsim::pilot

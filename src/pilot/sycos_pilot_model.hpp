@@ -1,0 +1,79 @@
+#pragma once
+// The SYCOS pilot as a model::Model (SycosPilot.fmu): the three-phase approach references relative
+// to the (moving) deck, the crossover element and the constrained linear inverse, the pitch PD,
+// the heading PID and the position correction (pilot/sycos.hpp, pilot/approach_profile.hpp).
+//
+// Discrete-time: no continuous states. At the end of every communication step the controller is
+// stepped (controller_step; the communication step must be a multiple of it) with the inputs held
+// at their values at the start of the step (zero-order hold, as a sampled pilot); the control
+// outputs hold the result over the next step. So the outputs never feed through from the inputs
+// in the same instant (no algebraic loop with the helicopter), at the cost of one controller step
+// of extra lag (0.01 s by default).
+//
+// Controls out = trim controls in (from the helicopter's trimmed start, "init_controls" of the
+// thesis's Fig. 7.23) + the pilot's increments (relative to the linear-model trim of the initial
+// velocity, thesis 12.3).
+#include <memory>
+#include <string>
+
+#include "model/model.hpp"
+#include "pilot/approach_profile.hpp"
+#include "pilot/sycos.hpp"
+
+namespace rotorsim::pilot {
+
+class SycosPilotModel : public model::Model {
+public:
+    // resource_dir: where the default linear model (puma_20mps.linear) is found.
+    explicit SycosPilotModel(std::string resource_dir = {});
+
+    // ---- parameters ----
+    std::string linear_model_file;  // empty: <resources>/puma_20mps.linear
+    SycosGains gains;
+    ApproachParameters profile;
+    double initial_north = 0, initial_east = 0;  // the helicopter's start (the profile's origin), m
+    bool follow_deck_motion = true;  // use the spot inputs (false: the nominal constant-speed ship)
+
+    // ---- calculated parameters ----
+    double eigen_real[9] = {}, eigen_imag[9] = {};  // constrained system A_c, sorted by modulus
+    double dbar_condition = 0;
+    double zero_eigenvalue_count = 0;               // |lambda| < 1e-8 max |lambda|
+    double linearisation_speed = 0;
+    double phase1_end = 0, phase2_start = 0, phase2_end = 0, phase3_start = 0, phase3_end = 0;
+    double descent_height = 0;
+    std::string eigenvalue_report;
+
+    // ---- inputs ----
+    double position_north = 0, position_east = 0, position_down = 0;  // measured (GPS), m
+    double velocity_north = 0, velocity_east = 0, velocity_down = 0;  // m/s
+    double heading = 0, heading_rate = 0, yaw_rate = 0;               // rad, rad/s (Euler), rad/s (body r)
+    double trim_collective = 0, trim_longitudinal_cyclic = 0, trim_lateral_cyclic = 0, trim_tail_collective = 0;
+    double spot_north = 0, spot_east = 0, spot_down = 0;
+    double spot_velocity_north = 0, spot_velocity_east = 0, spot_velocity_down = 0;
+
+    // ---- outputs ----
+    double collective = 0, longitudinal_cyclic = 0, lateral_cyclic = 0, tail_collective = 0;  // rad
+    double delta_collective = 0, delta_longitudinal_cyclic = 0, delta_lateral_cyclic = 0, delta_tail_collective = 0;
+    double reference_north = 0, reference_east = 0, reference_down = 0;
+    double reference_velocity_north = 0, reference_velocity_east = 0, reference_velocity_down = 0;
+    double reference_heading = 0, reference_heading_rate = 0;
+    double correction_north = 0, correction_east = 0, correction_down = 0;  // V_corr, m/s
+    double error_velocity_north = 0, error_velocity_east = 0, error_velocity_down = 0, error_heading_rate = 0;
+    double command_north = 0, command_east = 0, command_down = 0, command_heading = 0;  // ybar
+    double heading_pid = 0;  // the heading loop's tail-collective share, rad
+    int phase = 1;
+
+    void initialize(double start_time) override;
+    void update_outputs(double t, std::span<const double> x) override;
+    void end_of_step(double t0, double t1, std::span<double> x) override;
+    void archive(model::StateArchive& ar) override;
+
+private:
+    std::string resource_dir_;
+    double start_time_ = 0, time_ = 0;
+    std::unique_ptr<ApproachProfile> profile_;
+    std::unique_ptr<SycosController> controller_;
+    void set_reference_outputs(double t);
+};
+
+}  // namespace rotorsim::pilot
