@@ -9,11 +9,13 @@ namespace {
 // One input u (index 1) and one output y (index 2); y depends on u when `feedthrough`.
 ModelDescription block(bool feedthrough) {
     ModelDescription md;
+    // Built with std::string temporaries: assigning string literals here trips GCC 12's
+    // -Wrestrict false positive (GCC bug 105329) once inlined.
     ScalarVariable u, y;
-    u.name = "u";
-    u.causality = "input";
-    y.name = "y";
-    y.causality = "output";
+    u.name = std::string(1, 'u');
+    u.causality = std::string("input");
+    y.name = std::string(1, 'y');
+    y.causality = std::string("output");
     md.variables = {u, y};
     OutputDependency od;
     od.index = 2;
