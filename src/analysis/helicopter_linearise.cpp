@@ -38,7 +38,7 @@ HelicopterLinearisation linearise_helicopter(HelicopterModel& m, const TrimResul
 
     std::vector<double> x(t.state), xdot(n_full);
     Eigen::VectorXd x0(n);
-    x0 << t.u, t.w, t.q, t.pitch, t.v, t.p, t.roll, t.r, t.condition.heading;
+    x0.head<9>() << t.u, t.w, t.q, t.pitch, t.v, t.p, t.roll, t.r, t.condition.heading;
     for (int i = 0; i < n_rotor; ++i) x0(9 + i) = t.state[ro + 1 + static_cast<std::size_t>(i)];
     Eigen::Vector4d u0(t.collective, t.longitudinal_cyclic, t.lateral_cyclic, t.tail_collective);
 
@@ -65,7 +65,7 @@ HelicopterLinearisation linearise_helicopter(HelicopterModel& m, const TrimResul
         }
         const Eigen::Vector3d er = math::euler_rates_from_body_rates(e, Eigen::Vector3d(xl(5), xl(2), xl(7)));
         d.resize(n);
-        d << xdot[0], xdot[2], xdot[4], er.y(), xdot[1], xdot[3], er.x(), xdot[5], er.z();
+        d.head<9>() << xdot[0], xdot[2], xdot[4], er.y(), xdot[1], xdot[3], er.x(), xdot[5], er.z();
         for (int i = 0; i < n_rotor; ++i) d(9 + i) = xdot[ro + 1 + static_cast<std::size_t>(i)];
     };
     auto step = [&](double h) { return Perturbation{h, o.one_sided}; };
