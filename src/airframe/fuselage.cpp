@@ -62,43 +62,6 @@ const FuselageTables& padfield_table_4b4() {
     return t;
 }
 
-// Padfield App. 4B eqns (4B.6)-(4B.10), Bo105: N, N m at 30.48 m/s, angles in rad. Sources (config
-// notes): heli-air.net mirror of Padfield, HEROES PadBo105Fus.m, SimCase Model_BO105 (confirmed).
-FuselageFits bo105_fuselage_fits() {
-    return {{-580.6, -454.0, 6.2, 4648.9},
-            {-51.1, -1202.0, 1515.7, -604.2},
-            {-1191.8, 12752.0, 8201.3, -5796.7},
-            {-6.9, -2399.0, -1.7, 12.7},
-            {0.0, -10028.0, 0.0, 0.0}};
-}
-
-// Padfield App. 4B eqns (4B.11)-(4B.15), Puma; single source (HEROES PadPumaFus.m, config notes).
-FuselageFits puma_fuselage_fits() {
-    return {{-822.9, 44.5, 911.9, 1663.6},
-            {-458.2, -5693.7, 2077.3, -3958.9},
-            {-1065.7, 8745.0, 12473.5, -10033.0},
-            {0.0, -11672.0, 0.0, 0.0},
-            {0.0, -24269.2, 0.0, 97619.0}};
-}
-
-// S_p, S_s, l_f: HEROES (single public re-use, unverified, CHOICE 23).
-FuselageParameters bo105_fuselage() {
-    FuselageParameters p;
-    p.fits = bo105_fuselage_fits();
-    p.plan_area = 7.5;
-    p.side_area = 8.3;
-    p.length = 8.56;
-    return p;
-}
-FuselageParameters puma_fuselage() {
-    FuselageParameters p;
-    p.fits = puma_fuselage_fits();
-    p.plan_area = 24.6;
-    p.side_area = 30.6;
-    p.length = 14.06;
-    return p;
-}
-
 Fuselage::Fuselage(const FuselageParameters& p) : p_(p) {
     require(p.min_speed >= 0.0, "min_speed must be >= 0");
     if (p.model == FuselageModel::padfield) {

@@ -6,7 +6,7 @@
 // zero loads below min_speed (§8.3). Option: the thesis's (Helix) equivalent-plate drag with the
 // Munk pitching moment (§8.2 "Helix alternative").
 // No states. Usage, per derivative evaluation (spec §2.2 step 4):
-//   Fuselage fus(bo105_fuselage());            // or puma_fuselage(), or a loader-filled struct
+//   Fuselage fus(params);                      // filled by the vehicle data loader
 //   loads += fus.evaluate(airframe_state).loads;
 // Angles: alpha_f = atan2(w_f, u_f), beta_f = atan2(v_f, sqrt(u_f^2 + w_f^2)) at the fuselage
 // reference point. No allocation: tables are static constexpr data.
@@ -73,11 +73,8 @@ struct FuselageParameters {
     double min_speed = 1.0;  // below this |V_f| [m/s] the loads are zero (§8.3)
 };
 
-// Presets, spec §11 and §8.1 (Padfield App. 4B as re-used publicly; see the .cpp for sources).
-FuselageFits bo105_fuselage_fits();  // Padfield (4B.6)-(4B.10)
-FuselageFits puma_fuselage_fits();   // Padfield (4B.11)-(4B.15), single source
-FuselageParameters bo105_fuselage(); // fits + Table 4B.4, S_p 7.5, S_s 8.3, l_f 8.56
-FuselageParameters puma_fuselage();  // fits + Table 4B.4, S_p 24.6, S_s 30.6, l_f 14.06
+// The aircraft values (Padfield fits, S_p, S_s, l_f) are in the vehicle data files
+// (src/vehicle/data/*.toml), the one place they live with their sources.
 
 struct FuselageOutput {
     Loads loads;                   // at the cg, body axes

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "rotor/main_rotor.hpp"
+#include "vehicle/helicopter_model.hpp"
 
 namespace rotor_test {
 
@@ -21,43 +22,17 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
 constexpr double kG0 = 9.80665;
 
-// §11, Puma SA330 (clockwise, s = -1), centre-spring rotor.
+// §11 Puma SA330 (clockwise, s = -1) and Bo105 (s = +1) centre-spring rotors, as shipped in the
+// vehicle data files (src/vehicle/data/*.toml), so the tests check the data users get.
 inline MainRotorParameters puma_rotor(InflowModel m = InflowModel::pitt_peters_uniform) {
-    MainRotorParameters p;
-    p.rotation_sense = -1;
-    p.blade_count = 4;
-    p.radius = 7.5;
-    p.rotor_speed = 27.0;
-    p.chord = 0.5401;
-    p.section.lift_slope = 5.73;
-    p.twist = -0.14;
-    p.flap_inertia = 1280.0;
-    p.flap_spring = 48149.0;
-    p.precone = 0.0;
-    p.shaft_tilt = 5.0 * kDeg;
-    p.hub_position = Vec3(-0.0375, 0.0, -2.157);
+    MainRotorParameters p = rotorsim::vehicle::builtin_configuration("puma").main_rotor;
     p.inflow.model = m;
-    p.inflow.time_constant = 0.14;
     return p;
 }
 
-// §11, Bo105 (counter-clockwise, s = +1).
 inline MainRotorParameters bo105_rotor(InflowModel m = InflowModel::pitt_peters_uniform) {
-    MainRotorParameters p;
-    p.rotation_sense = +1;
-    p.blade_count = 4;
-    p.radius = 4.91;
-    p.rotor_speed = 44.4;
-    p.chord = 0.27;
-    p.section.lift_slope = 6.113;
-    p.twist = -0.14;
-    p.flap_inertia = 231.7;
-    p.flap_spring = 113330.0;
-    p.precone = 2.0 * kDeg;
-    p.shaft_tilt = 3.0 * kDeg;
-    p.hub_position = Vec3(-0.0803, 0.0, -1.48);
+    MainRotorParameters p = rotorsim::vehicle::builtin_configuration("bo105").main_rotor;
     p.inflow.model = m;
-    p.inflow.time_constant = 0.10;
     return p;
 }
 
