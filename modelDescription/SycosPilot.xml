@@ -8,6 +8,7 @@
     canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit /></Unit>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
     <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="m/s"><BaseUnit m="1" s="-1"/><DisplayUnit name="kt" factor="1.9438444924406046"/></Unit>
     <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
@@ -93,6 +94,18 @@
     <ScalarVariable name="follow_deck_motion" valueReference="17" causality="parameter" variability="fixed"
       description="References follow the spot inputs from phase II on (false: the nominal ship track)">
       <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="touchdown_force" valueReference="18" causality="parameter" variability="fixed"
+      description="Gear force that counts as touchdown: the pilot then stops flying">
+      <Real unit="N" start="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="collective_down_rate" valueReference="19" causality="parameter" variability="fixed"
+      description="Collective lowering rate after touchdown">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.050000000000000003"/>
+    </ScalarVariable>
+    <ScalarVariable name="collective_down_travel" valueReference="20" causality="parameter" variability="fixed"
+      description="Collective lowered at most this much after touchdown">
+      <Real unit="rad" displayUnit="deg" start="0.12"/>
     </ScalarVariable>
     <ScalarVariable name="initial_speed" valueReference="30" causality="parameter" variability="fixed"
       description="V0 (Table 7.2)">
@@ -342,6 +355,14 @@
       description="Landing spot velocity down">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="contact_force" valueReference="227" causality="input" variability="continuous"
+      description="Landing-gear normal force">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="position_valid" valueReference="226" causality="input" variability="discrete"
+      description="The measured position is valid (false holds the position correction off)">
+      <Boolean start="true"/>
+    </ScalarVariable>
     <ScalarVariable name="collective" valueReference="300" causality="output" variability="discrete"
       description="Collective command">
       <Real unit="rad" displayUnit="deg"/>
@@ -454,6 +475,14 @@
       description="Heading PID share of the tail collective">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
+    <ScalarVariable name="on_deck" valueReference="333" causality="output" variability="discrete"
+      description="Touchdown has happened (the pilot has stopped flying)">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="touchdown_time" valueReference="334" causality="output" variability="discrete"
+      description="Time of touchdown (-1 before)">
+      <Real unit="s"/>
+    </ScalarVariable>
     <ScalarVariable name="phase" valueReference="332" causality="output" variability="discrete"
       description="Approach phase: 1 closure, 2 sidestep, 3 descent, 4 after">
       <Integer/>
@@ -461,19 +490,14 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
-      <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies=""/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
       <Unknown index="88"/>
-      <Unknown index="89"/>
-      <Unknown index="90"/>
-      <Unknown index="91"/>
-      <Unknown index="92"/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
       <Unknown index="93"/>
       <Unknown index="94"/>
       <Unknown index="95"/>
@@ -490,11 +514,15 @@
       <Unknown index="106"/>
       <Unknown index="107"/>
       <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="33"/>
-      <Unknown index="34"/>
-      <Unknown index="35"/>
       <Unknown index="36"/>
       <Unknown index="37"/>
       <Unknown index="38"/>
@@ -520,11 +548,9 @@
       <Unknown index="58"/>
       <Unknown index="59"/>
       <Unknown index="60"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
       <Unknown index="85"/>
       <Unknown index="86"/>
       <Unknown index="87"/>
@@ -549,6 +575,13 @@
       <Unknown index="106"/>
       <Unknown index="107"/>
       <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -55,6 +55,12 @@ const FmuDefinition& fmu_definition() {
                 .describe("Helicopter start east (origin of the approach profile)", "m");
             t.boolean(17, "follow_deck_motion", m.follow_deck_motion, C::parameter, V::fixed)
                 .describe("References follow the spot inputs from phase II on (false: the nominal ship track)");
+            t.real(18, "touchdown_force", m.touchdown_force, C::parameter, V::fixed)
+                .describe("Gear force that counts as touchdown: the pilot then stops flying", "N");
+            t.real(19, "collective_down_rate", m.collective_down_rate, C::parameter, V::fixed)
+                .describe("Collective lowering rate after touchdown", "rad/s", "deg/s");
+            t.real(20, "collective_down_travel", m.collective_down_travel, C::parameter, V::fixed)
+                .describe("Collective lowered at most this much after touchdown", "rad", "deg");
             // ---- approach profile parameters (thesis Tables 7.2-7.5) ----
             t.real(30, "initial_speed", p.initial_speed, C::parameter, V::fixed).describe("V0 (Table 7.2)", "m/s", "kt");
             t.real(31, "initial_height", p.initial_height, C::parameter, V::fixed).describe("H0 above the water (Table 7.2)", "m");
@@ -128,6 +134,9 @@ const FmuDefinition& fmu_definition() {
             t.real(223, "spot_velocity_north", m.spot_velocity_north, C::input).describe("Landing spot velocity north", "m/s");
             t.real(224, "spot_velocity_east", m.spot_velocity_east, C::input).describe("Landing spot velocity east", "m/s");
             t.real(225, "spot_velocity_down", m.spot_velocity_down, C::input).describe("Landing spot velocity down", "m/s");
+            t.real(227, "contact_force", m.contact_force, C::input).describe("Landing-gear normal force", "N");
+            t.boolean(226, "position_valid", m.position_valid, C::input)
+                .describe("The measured position is valid (false holds the position correction off)");
             // ---- outputs (discrete: set at the end of each step) ----
             t.real(300, "collective", m.collective, C::output, V::discrete).describe("Collective command", "rad", "deg");
             t.real(301, "longitudinal_cyclic", m.longitudinal_cyclic, C::output, V::discrete)
@@ -173,6 +182,8 @@ const FmuDefinition& fmu_definition() {
             t.real(330, "command_heading", m.command_heading, C::output, V::discrete)
                 .describe("ybar: commanded heading acceleration", "rad/s2");
             t.real(331, "heading_pid", m.heading_pid, C::output, V::discrete).describe("Heading PID share of the tail collective", "rad", "deg");
+            t.boolean(333, "on_deck", m.on_deck, C::output).describe("Touchdown has happened (the pilot has stopped flying)");
+            t.real(334, "touchdown_time", m.touchdown_time, C::output, V::discrete).describe("Time of touchdown (-1 before)", "s");
             t.integer(332, "phase", m.phase, C::output).describe("Approach phase: 1 closure, 2 sidestep, 3 descent, 4 after");
         }};
     return definition;

@@ -288,7 +288,7 @@ Eigen::Vector4d SycosController::step(const PilotMeasurement& y, const PilotRefe
     // Position correction (7.37), per axis; V is the measured speed (no wind in the thesis: ground
     // speed = airspeed), tanh(V0/V) -> 1 as V -> 0.
     vcorr_.setZero();
-    if (g_.position_correction) {
+    if (g_.position_correction && y.position_valid) {
         const double v = y.velocity.norm();
         const double f = v > 1e-9 ? std::tanh(g_.correction_speed / v) : 1.0;
         vcorr_ = -g_.position_gain * (y.position - ref.position) * f;

@@ -129,6 +129,7 @@ struct PilotMeasurement {
     Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // earth, m/s
     Eigen::Vector3d position = Eigen::Vector3d::Zero();  // earth, m
     double heading = 0, heading_rate = 0, yaw_rate = 0;   // rad, rad/s (Euler rate), rad/s (body r)
+    bool position_valid = true;                           // false: no position correction this step
 };
 struct PilotReference {
     Eigen::Vector3d velocity = Eigen::Vector3d::Zero();

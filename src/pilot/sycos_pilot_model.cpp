@@ -1,5 +1,6 @@
 #include "pilot/sycos_pilot_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -52,6 +53,10 @@ void SycosPilotModel::initialize(double start_time) {
     phase3_end = start_time + d.t_phase3_end;
     descent_height = d.descent_height;
     delta_collective = delta_longitudinal_cyclic = delta_lateral_cyclic = delta_tail_collective = 0;
+    on_deck = false;
+    touchdown_time = -1;
+    if (!(touchdown_force > 0)) throw model::ModelError("touchdown_force must be > 0");
+    if (!(collective_down_rate >= 0)) throw model::ModelError("collective_down_rate must be >= 0");
     set_reference_outputs(start_time);
 }
 
@@ -91,10 +96,23 @@ void SycosPilotModel::end_of_step(double t0, double t1, std::span<double>) {
     if (steps < 1 || std::abs(n - static_cast<double>(steps)) > 1e-6 * std::max(1.0, n))
         throw model::ModelError("communication step " + std::to_string(t1 - t0) +
                                 " s is not a multiple of controller_step " + std::to_string(h) + " s");
+    if (!on_deck && contact_force > touchdown_force) {
+        on_deck = true;
+        touchdown_time = t0;
+    }
+    if (on_deck) {
+        // Stop flying: hold cyclic and tail, lower the collective.
+        const double lowered = std::min(collective_down_rate * (t1 - touchdown_time), collective_down_travel);
+        delta_collective = touchdown_collective_ - lowered;
+        time_ = t1;
+        set_reference_outputs(t1);
+        return;
+    }
     PilotMeasurement y;
     y.position = Eigen::Vector3d(position_north, position_east, position_down);
     y.velocity = Eigen::Vector3d(velocity_north, velocity_east, velocity_down);
     y.heading = heading, y.heading_rate = heading_rate, y.yaw_rate = yaw_rate;
+    y.position_valid = position_valid;
     for (long k = 0; k < steps; ++k) {
         const double t = t0 + static_cast<double>(k) * h;
         set_reference_outputs(t);
@@ -106,6 +124,7 @@ void SycosPilotModel::end_of_step(double t0, double t1, std::span<double>) {
         delta_collective = du(0), delta_longitudinal_cyclic = du(1), delta_lateral_cyclic = du(2),
         delta_tail_collective = du(3);
     }
+    touchdown_collective_ = delta_collective;
     for (double v : {delta_collective, delta_longitudinal_cyclic, delta_lateral_cyclic, delta_tail_collective})
         if (!std::isfinite(v))
             throw model::ModelError("SYCOS pilot: control increment is not finite at t = " + std::to_string(t1) + " s");
@@ -123,6 +142,7 @@ void SycosPilotModel::end_of_step(double t0, double t1, std::span<double>) {
 
 void SycosPilotModel::archive(model::StateArchive& ar) {
     ar.io(time_);
+    ar.io(on_deck), ar.io(touchdown_time), ar.io(touchdown_collective_);
     ar.io(delta_collective), ar.io(delta_longitudinal_cyclic), ar.io(delta_lateral_cyclic), ar.io(delta_tail_collective);
     if (controller_) controller_->archive(ar);
 }

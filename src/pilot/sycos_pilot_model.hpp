@@ -32,7 +32,13 @@ public:
     SycosGains gains;
     ApproachParameters profile;
     double initial_north = 0, initial_east = 0;  // the helicopter's start (the profile's origin), m
-    bool follow_deck_motion = true;  // use the spot inputs (false: the nominal constant-speed ship)
+    bool follow_deck_motion = true;
+    // After touchdown (contact_force above touchdown_force for the first time) the pilot stops
+    // flying: cyclic and tail-rotor increments are frozen and the collective is lowered at
+    // collective_down_rate by at most collective_down_travel (the thesis's run ends at touchdown).
+    double touchdown_force = 1000.0;        // N
+    double collective_down_rate = 0.05;     // rad/s
+    double collective_down_travel = 0.12;   // rad  // use the spot inputs (false: the nominal constant-speed ship)
 
     // ---- calculated parameters ----
     double eigen_real[9] = {}, eigen_imag[9] = {};  // constrained system A_c, sorted by modulus
@@ -50,6 +56,8 @@ public:
     double trim_collective = 0, trim_longitudinal_cyclic = 0, trim_lateral_cyclic = 0, trim_tail_collective = 0;
     double spot_north = 0, spot_east = 0, spot_down = 0;
     double spot_velocity_north = 0, spot_velocity_east = 0, spot_velocity_down = 0;
+    double contact_force = 0;    // N, the helicopter's gear normal force
+    bool position_valid = true;  // false: the position correction is held off (no fix yet)
 
     // ---- outputs ----
     double collective = 0, longitudinal_cyclic = 0, lateral_cyclic = 0, tail_collective = 0;  // rad
@@ -62,6 +70,8 @@ public:
     double command_north = 0, command_east = 0, command_down = 0, command_heading = 0;  // ybar
     double heading_pid = 0;  // the heading loop's tail-collective share, rad
     int phase = 1;
+    bool on_deck = false;
+    double touchdown_time = -1;  // s, -1 before touchdown
 
     void initialize(double start_time) override;
     void update_outputs(double t, std::span<const double> x) override;
@@ -70,7 +80,7 @@ public:
 
 private:
     std::string resource_dir_;
-    double start_time_ = 0, time_ = 0;
+    double start_time_ = 0, time_ = 0, touchdown_collective_ = 0;
     std::unique_ptr<ApproachProfile> profile_;
     std::unique_ptr<SycosController> controller_;
     void set_reference_outputs(double t);
