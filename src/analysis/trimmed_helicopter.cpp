@@ -1,7 +1,5 @@
 #include "analysis/trimmed_helicopter.hpp"
 
-#include <numbers>
-
 #include "model/model.hpp"
 
 namespace rotorsim::analysis {
@@ -19,14 +17,8 @@ void TrimmedHelicopterModel::initialize(double start_time) {
     fc.heading = initial_heading;
     TrimOptions options;
     options.throw_on_failure = false;
-    averaging_ = trim_revolution_average;
-    try {
-        trim_ = trim(*this, fc, options);
-    } catch (...) {
-        averaging_ = false;
-        throw;
-    }
-    averaging_ = false;
+    options.revolution_average_samples = trim_revolution_average ? kAverageSamples : 0;
+    trim_ = trim(*this, fc, options);
     if (!trim_.converged) throw model::ModelError("trim at the start condition failed: " + trim_.message);
     apply_trim(*this, trim_);
     trimmed_ = true;
@@ -50,22 +42,6 @@ void TrimmedHelicopterModel::initial_state(std::span<double> x) const {
     x[vehicle::RigidBody::kX] = initial_north;
     x[vehicle::RigidBody::kY] = initial_east;
     x[vehicle::RigidBody::kZ] = -initial_altitude;
-}
-
-void TrimmedHelicopterModel::derivatives(double t, std::span<const double> x, std::span<double> xdot) const {
-    if (!averaging_) {
-        HelicopterModel::derivatives(t, x, xdot);
-        return;
-    }
-    // Mean over one blade passage 2 pi / N_b of the first-blade azimuth, all else held.
-    const double passage = 2.0 * std::numbers::pi / configuration().main_rotor.blade_count;
-    std::vector<double> xs(x.begin(), x.end()), d(x.size());
-    std::fill(xdot.begin(), xdot.end(), 0.0);
-    for (int k = 0; k < kAverageSamples; ++k) {
-        xs[kRotorOffset] = x[kRotorOffset] + passage * k / kAverageSamples;
-        HelicopterModel::derivatives(t, xs, d);
-        for (std::size_t i = 0; i < d.size(); ++i) xdot[i] += d[i] / kAverageSamples;
-    }
 }
 
 }  // namespace rotorsim::analysis

@@ -40,13 +40,10 @@ public:
 
     void initialize(double start_time) override;
     void initial_state(std::span<double> x) const override;
-    // Instantaneous derivatives, or their blade-passage mean while the start trim runs.
-    void derivatives(double t, std::span<const double> x, std::span<double> xdot) const override;
     const TrimResult* last_trim() const { return trimmed_ ? &trim_ : nullptr; }
 
 private:
-    bool averaging_ = false;  // true only inside initialize()'s trim
-    static constexpr int kAverageSamples = 8;
+    static constexpr int kAverageSamples = 8;  // TrimOptions::revolution_average_samples
     bool trimmed_ = false;
     TrimResult trim_;
 };
