@@ -101,11 +101,19 @@
     </ScalarVariable>
     <ScalarVariable name="collective_down_rate" valueReference="19" causality="parameter" variability="fixed"
       description="Collective lowering rate after touchdown">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.050000000000000003"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="0.10000000000000001"/>
     </ScalarVariable>
     <ScalarVariable name="collective_down_travel" valueReference="20" causality="parameter" variability="fixed"
       description="Collective lowered at most this much after touchdown">
-      <Real unit="rad" displayUnit="deg" start="0.12"/>
+      <Real unit="rad" displayUnit="deg" start="0.14999999999999999"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_attitude" valueReference="21" causality="parameter" variability="fixed"
+      description="Flight-envelope guard: the step fails when |roll| or |pitch| exceeds this">
+      <Real unit="rad" displayUnit="deg" start="1.0471975511965976"/>
+    </ScalarVariable>
+    <ScalarVariable name="water_down" valueReference="22" causality="parameter" variability="fixed"
+      description="Sea surface (down): the step fails when the measured position is below it">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="initial_speed" valueReference="30" causality="parameter" variability="fixed"
       description="V0 (Table 7.2)">
@@ -355,6 +363,14 @@
       description="Landing spot velocity down">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="roll" valueReference="228" causality="input" variability="continuous"
+      description="Helicopter roll angle (envelope guard)">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch" valueReference="229" causality="input" variability="continuous"
+      description="Helicopter pitch angle (envelope guard)">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="contact_force" valueReference="227" causality="input" variability="continuous"
       description="Landing-gear normal force">
       <Real unit="N" start="0"/>
@@ -490,18 +506,14 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="85"/>
-      <Unknown index="86"/>
-      <Unknown index="87"/>
-      <Unknown index="88"/>
-      <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies=""/>
-      <Unknown index="91" dependencies=""/>
-      <Unknown index="92" dependencies=""/>
-      <Unknown index="93"/>
-      <Unknown index="94"/>
-      <Unknown index="95"/>
-      <Unknown index="96"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
+      <Unknown index="96" dependencies=""/>
       <Unknown index="97"/>
       <Unknown index="98"/>
       <Unknown index="99"/>
@@ -521,10 +533,12 @@
       <Unknown index="113"/>
       <Unknown index="114"/>
       <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="36"/>
-      <Unknown index="37"/>
       <Unknown index="38"/>
       <Unknown index="39"/>
       <Unknown index="40"/>
@@ -551,10 +565,8 @@
       <Unknown index="61"/>
       <Unknown index="62"/>
       <Unknown index="63"/>
-      <Unknown index="85"/>
-      <Unknown index="86"/>
-      <Unknown index="87"/>
-      <Unknown index="88"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
       <Unknown index="89"/>
       <Unknown index="90"/>
       <Unknown index="91"/>
@@ -582,6 +594,10 @@
       <Unknown index="113"/>
       <Unknown index="114"/>
       <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -61,6 +61,10 @@ const FmuDefinition& fmu_definition() {
                 .describe("Collective lowering rate after touchdown", "rad/s", "deg/s");
             t.real(20, "collective_down_travel", m.collective_down_travel, C::parameter, V::fixed)
                 .describe("Collective lowered at most this much after touchdown", "rad", "deg");
+            t.real(21, "max_attitude", m.max_attitude, C::parameter, V::fixed)
+                .describe("Flight-envelope guard: the step fails when |roll| or |pitch| exceeds this", "rad", "deg");
+            t.real(22, "water_down", m.water_down, C::parameter, V::fixed)
+                .describe("Sea surface (down): the step fails when the measured position is below it", "m");
             // ---- approach profile parameters (thesis Tables 7.2-7.5) ----
             t.real(30, "initial_speed", p.initial_speed, C::parameter, V::fixed).describe("V0 (Table 7.2)", "m/s", "kt");
             t.real(31, "initial_height", p.initial_height, C::parameter, V::fixed).describe("H0 above the water (Table 7.2)", "m");
@@ -134,6 +138,8 @@ const FmuDefinition& fmu_definition() {
             t.real(223, "spot_velocity_north", m.spot_velocity_north, C::input).describe("Landing spot velocity north", "m/s");
             t.real(224, "spot_velocity_east", m.spot_velocity_east, C::input).describe("Landing spot velocity east", "m/s");
             t.real(225, "spot_velocity_down", m.spot_velocity_down, C::input).describe("Landing spot velocity down", "m/s");
+            t.real(228, "roll", m.roll, C::input).describe("Helicopter roll angle (envelope guard)", "rad", "deg");
+            t.real(229, "pitch", m.pitch, C::input).describe("Helicopter pitch angle (envelope guard)", "rad", "deg");
             t.real(227, "contact_force", m.contact_force, C::input).describe("Landing-gear normal force", "N");
             t.boolean(226, "position_valid", m.position_valid, C::input)
                 .describe("The measured position is valid (false holds the position correction off)");

@@ -284,6 +284,14 @@ void SycosController::archive(model::StateArchive& ar) {
     delay_.archive(ar);
 }
 
+double SycosController::heading_hold(const PilotMeasurement& y, const PilotReference& ref) {
+    if (!g_.heading_pid) return 0.0;
+    const double e = wrap_pi(y.heading - ref.heading);
+    heading_integral_ += e * g_.step;
+    return -inv_.tail_sign() *
+           (g_.yaw_rate_gain * y.yaw_rate + g_.heading_gain * e + g_.heading_integral_gain * heading_integral_);
+}
+
 Eigen::Vector4d SycosController::step(const PilotMeasurement& y, const PilotReference& ref) {
     // Position correction (7.37), per axis; V is the measured speed (no wind in the thesis: ground
     // speed = airspeed), tanh(V0/V) -> 1 as V -> 0.
@@ -310,13 +318,7 @@ Eigen::Vector4d SycosController::step(const PilotMeasurement& y, const PilotRefe
     // with K_psi1 multiplying (Psi_des - Psi), which makes the r and Psi terms act in opposite
     // senses; we use the stabilising sense of both: d theta_T = -s (|K_r| r + |K_psi1| e + |K_psi2| int e),
     // e = Psi - Psi_des, s = sign of the model's yaw response to theta_T.
-    d_tail_ = 0.0;
-    if (g_.heading_pid) {
-        const double e = wrap_pi(y.heading - ref.heading);
-        heading_integral_ += e * g_.step;
-        d_tail_ = -inv_.tail_sign() *
-                  (g_.yaw_rate_gain * y.yaw_rate + g_.heading_gain * e + g_.heading_integral_gain * heading_integral_);
-    }
+    d_tail_ = heading_hold(y, ref);
     Eigen::Vector4d du = u_inv_ - u_trim0_;
     du(3) += d_tail_;
     return du;

@@ -148,6 +148,8 @@ public:
     // One controller step: returns the control increments to apply over [t, t + step).
     Eigen::Vector4d step(const PilotMeasurement& y, const PilotReference& ref);
 
+    // The heading PID alone (advances its integral): the tail-collective share for y, ref.
+    double heading_hold(const PilotMeasurement& y, const PilotReference& ref);
     // Diagnostics of the last step.
     const Eigen::Matrix<double, 9, 1>& linear_state() const { return x_; }
     const Eigen::Vector4d& error() const { return error_; }            // e (before the delay)

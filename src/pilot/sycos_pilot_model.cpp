@@ -96,23 +96,38 @@ void SycosPilotModel::end_of_step(double t0, double t1, std::span<double>) {
     if (steps < 1 || std::abs(n - static_cast<double>(steps)) > 1e-6 * std::max(1.0, n))
         throw model::ModelError("communication step " + std::to_string(t1 - t0) +
                                 " s is not a multiple of controller_step " + std::to_string(h) + " s");
+    const double deg = 180.0 / 3.14159265358979323846;
+    if (std::abs(roll) > max_attitude || std::abs(pitch) > max_attitude)
+        throw model::ModelError("the helicopter left the flight envelope at t = " + std::to_string(t0) +
+                                " s: roll " + std::to_string(roll * deg) + " deg, pitch " + std::to_string(pitch * deg) +
+                                " deg (max_attitude " + std::to_string(max_attitude * deg) + " deg)");
+    if (position_down > water_down)
+        throw model::ModelError("the helicopter hit the water at t = " + std::to_string(t0) + " s: " +
+                                std::to_string(position_north) + " m north, " + std::to_string(position_east) +
+                                " m east, " + std::to_string(position_down - water_down) + " m below the surface");
     if (!on_deck && contact_force > touchdown_force) {
         on_deck = true;
         touchdown_time = t0;
-    }
-    if (on_deck) {
-        // Stop flying: hold cyclic and tail, lower the collective.
-        const double lowered = std::min(collective_down_rate * (t1 - touchdown_time), collective_down_travel);
-        delta_collective = touchdown_collective_ - lowered;
-        time_ = t1;
-        set_reference_outputs(t1);
-        return;
     }
     PilotMeasurement y;
     y.position = Eigen::Vector3d(position_north, position_east, position_down);
     y.velocity = Eigen::Vector3d(velocity_north, velocity_east, velocity_down);
     y.heading = heading, y.heading_rate = heading_rate, y.yaw_rate = yaw_rate;
     y.position_valid = position_valid;
+    if (on_deck) {
+        // Stop flying: hold the cyclic, lower the collective, keep the heading with the PID.
+        const double lowered = std::min(collective_down_rate * (t1 - touchdown_time), collective_down_travel);
+        delta_collective = touchdown_collective_ - lowered;
+        PilotReference ref;
+        ref.heading = reference_heading;
+        double pid = 0;
+        for (long k = 0; k < steps; ++k) pid = controller_->heading_hold(y, ref);
+        delta_tail_collective = touchdown_tail_ + pid;
+        heading_pid = pid;
+        time_ = t1;
+        set_reference_outputs(t1);
+        return;
+    }
     for (long k = 0; k < steps; ++k) {
         const double t = t0 + static_cast<double>(k) * h;
         set_reference_outputs(t);
@@ -125,6 +140,7 @@ void SycosPilotModel::end_of_step(double t0, double t1, std::span<double>) {
         delta_tail_collective = du(3);
     }
     touchdown_collective_ = delta_collective;
+    touchdown_tail_ = delta_tail_collective - controller_->heading_control();
     for (double v : {delta_collective, delta_longitudinal_cyclic, delta_lateral_cyclic, delta_tail_collective})
         if (!std::isfinite(v))
             throw model::ModelError("SYCOS pilot: control increment is not finite at t = " + std::to_string(t1) + " s");
@@ -142,7 +158,7 @@ void SycosPilotModel::end_of_step(double t0, double t1, std::span<double>) {
 
 void SycosPilotModel::archive(model::StateArchive& ar) {
     ar.io(time_);
-    ar.io(on_deck), ar.io(touchdown_time), ar.io(touchdown_collective_);
+    ar.io(on_deck), ar.io(touchdown_time), ar.io(touchdown_collective_), ar.io(touchdown_tail_);
     ar.io(delta_collective), ar.io(delta_longitudinal_cyclic), ar.io(delta_lateral_cyclic), ar.io(delta_tail_collective);
     if (controller_) controller_->archive(ar);
 }

@@ -34,11 +34,17 @@ public:
     double initial_north = 0, initial_east = 0;  // the helicopter's start (the profile's origin), m
     bool follow_deck_motion = true;
     // After touchdown (contact_force above touchdown_force for the first time) the pilot stops
-    // flying: cyclic and tail-rotor increments are frozen and the collective is lowered at
+    // flying: the cyclic increments are frozen, the heading PID alone works the tail rotor, and the
+    // collective is lowered at
     // collective_down_rate by at most collective_down_travel (the thesis's run ends at touchdown).
     double touchdown_force = 1000.0;        // N
-    double collective_down_rate = 0.05;     // rad/s
-    double collective_down_travel = 0.12;   // rad  // use the spot inputs (false: the nominal constant-speed ship)
+    // Run-time guards: the step fails (fmi2Error, the message says what and when) when the
+    // helicopter leaves the envelope (|roll| or |pitch| above max_attitude) or is below the water
+    // (measured down > water_down).
+    double max_attitude = 60.0 * 3.14159265358979323846 / 180.0;  // rad
+    double water_down = 0.0;                // m, the sea surface (ShipMotion's waterline)
+    double collective_down_rate = 0.1;      // rad/s
+    double collective_down_travel = 0.15;   // rad  // use the spot inputs (false: the nominal constant-speed ship)
 
     // ---- calculated parameters ----
     double eigen_real[9] = {}, eigen_imag[9] = {};  // constrained system A_c, sorted by modulus
@@ -57,6 +63,7 @@ public:
     double spot_north = 0, spot_east = 0, spot_down = 0;
     double spot_velocity_north = 0, spot_velocity_east = 0, spot_velocity_down = 0;
     double contact_force = 0;    // N, the helicopter's gear normal force
+    double roll = 0, pitch = 0;  // rad, the helicopter's attitude (envelope guard)
     bool position_valid = true;  // false: the position correction is held off (no fix yet)
 
     // ---- outputs ----
@@ -80,7 +87,7 @@ public:
 
 private:
     std::string resource_dir_;
-    double start_time_ = 0, time_ = 0, touchdown_collective_ = 0;
+    double start_time_ = 0, time_ = 0, touchdown_collective_ = 0, touchdown_tail_ = 0;
     std::unique_ptr<ApproachProfile> profile_;
     std::unique_ptr<SycosController> controller_;
     void set_reference_outputs(double t);
