@@ -107,6 +107,14 @@
       description="Collective lowered at most this much after touchdown">
       <Real unit="rad" displayUnit="deg" start="0.14999999999999999"/>
     </ScalarVariable>
+    <ScalarVariable name="sas_roll_rate_gain" valueReference="23" causality="parameter" variability="fixed"
+      description="Roll-rate damper on the lateral cyclic (0 = off, the thesis's pilot), rad per rad/s">
+      <Real unit="s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sas_pitch_rate_gain" valueReference="24" causality="parameter" variability="fixed"
+      description="Pitch-rate damper on the longitudinal cyclic (0 = off), rad per rad/s">
+      <Real unit="s" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="max_attitude" valueReference="21" causality="parameter" variability="fixed"
       description="Flight-envelope guard: the step fails when |roll| or |pitch| exceeds this">
       <Real unit="rad" displayUnit="deg" start="1.0471975511965976"/>
@@ -371,6 +379,14 @@
       description="Helicopter pitch angle (envelope guard)">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="roll_rate_p" valueReference="230" causality="input" variability="continuous"
+      description="Body roll rate p (SAS)">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch_rate_q" valueReference="231" causality="input" variability="continuous"
+      description="Body pitch rate q (SAS)">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="contact_force" valueReference="227" causality="input" variability="continuous"
       description="Landing-gear normal force">
       <Real unit="N" start="0"/>
@@ -506,18 +522,14 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="89"/>
-      <Unknown index="90"/>
-      <Unknown index="91"/>
-      <Unknown index="92"/>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
-      <Unknown index="96" dependencies=""/>
-      <Unknown index="97"/>
-      <Unknown index="98"/>
-      <Unknown index="99"/>
-      <Unknown index="100"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
       <Unknown index="101"/>
       <Unknown index="102"/>
       <Unknown index="103"/>
@@ -537,10 +549,12 @@
       <Unknown index="117"/>
       <Unknown index="118"/>
       <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="38"/>
-      <Unknown index="39"/>
       <Unknown index="40"/>
       <Unknown index="41"/>
       <Unknown index="42"/>
@@ -567,10 +581,8 @@
       <Unknown index="63"/>
       <Unknown index="64"/>
       <Unknown index="65"/>
-      <Unknown index="89"/>
-      <Unknown index="90"/>
-      <Unknown index="91"/>
-      <Unknown index="92"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
       <Unknown index="93"/>
       <Unknown index="94"/>
       <Unknown index="95"/>
@@ -598,6 +610,10 @@
       <Unknown index="117"/>
       <Unknown index="118"/>
       <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -61,6 +61,10 @@ const FmuDefinition& fmu_definition() {
                 .describe("Collective lowering rate after touchdown", "rad/s", "deg/s");
             t.real(20, "collective_down_travel", m.collective_down_travel, C::parameter, V::fixed)
                 .describe("Collective lowered at most this much after touchdown", "rad", "deg");
+            t.real(23, "sas_roll_rate_gain", m.sas_roll_rate_gain, C::parameter, V::fixed)
+                .describe("Roll-rate damper on the lateral cyclic (0 = off, the thesis's pilot), rad per rad/s", "s");
+            t.real(24, "sas_pitch_rate_gain", m.sas_pitch_rate_gain, C::parameter, V::fixed)
+                .describe("Pitch-rate damper on the longitudinal cyclic (0 = off), rad per rad/s", "s");
             t.real(21, "max_attitude", m.max_attitude, C::parameter, V::fixed)
                 .describe("Flight-envelope guard: the step fails when |roll| or |pitch| exceeds this", "rad", "deg");
             t.real(22, "water_down", m.water_down, C::parameter, V::fixed)
@@ -140,6 +144,8 @@ const FmuDefinition& fmu_definition() {
             t.real(225, "spot_velocity_down", m.spot_velocity_down, C::input).describe("Landing spot velocity down", "m/s");
             t.real(228, "roll", m.roll, C::input).describe("Helicopter roll angle (envelope guard)", "rad", "deg");
             t.real(229, "pitch", m.pitch, C::input).describe("Helicopter pitch angle (envelope guard)", "rad", "deg");
+            t.real(230, "roll_rate_p", m.roll_rate_p, C::input).describe("Body roll rate p (SAS)", "rad/s", "deg/s");
+            t.real(231, "pitch_rate_q", m.pitch_rate_q, C::input).describe("Body pitch rate q (SAS)", "rad/s", "deg/s");
             t.real(227, "contact_force", m.contact_force, C::input).describe("Landing-gear normal force", "N");
             t.boolean(226, "position_valid", m.position_valid, C::input)
                 .describe("The measured position is valid (false holds the position correction off)");

@@ -136,8 +136,10 @@ void SycosPilotModel::end_of_step(double t0, double t1, std::span<double>) {
         ref.velocity = Eigen::Vector3d(reference_velocity_north, reference_velocity_east, reference_velocity_down);
         ref.heading = reference_heading, ref.heading_rate = reference_heading_rate;
         const Eigen::Vector4d du = controller_->step(y, ref);
-        delta_collective = du(0), delta_longitudinal_cyclic = du(1), delta_lateral_cyclic = du(2),
-        delta_tail_collective = du(3);
+        const auto& B = controller_->inverse().model().B;
+        const double sp = B(5, 2) >= 0 ? 1.0 : -1.0, sq = B(2, 1) >= 0 ? 1.0 : -1.0;
+        delta_collective = du(0), delta_longitudinal_cyclic = du(1) - sq * sas_pitch_rate_gain * pitch_rate_q,
+        delta_lateral_cyclic = du(2) - sp * sas_roll_rate_gain * roll_rate_p, delta_tail_collective = du(3);
     }
     touchdown_collective_ = delta_collective;
     touchdown_tail_ = delta_tail_collective - controller_->heading_control();

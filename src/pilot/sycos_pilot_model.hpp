@@ -41,6 +41,11 @@ public:
     // Run-time guards: the step fails (fmi2Error, the message says what and when) when the
     // helicopter leaves the envelope (|roll| or |pitch| above max_attitude) or is below the water
     // (measured down > water_down).
+    // Rate-damping SAS on the measured body rates (the "SAS" block of the thesis's Fig. 7.23; the
+    // gains are not given there, 0 = off): d theta1c = -s_p K p, d theta1s = -s_q K q, with the
+    // signs of the linear model's roll/pitch responses; it acts on the helicopter only.
+    double sas_roll_rate_gain = 0.0;    // rad/(rad/s)
+    double sas_pitch_rate_gain = 0.0;   // rad/(rad/s)
     double max_attitude = 60.0 * 3.14159265358979323846 / 180.0;  // rad
     double water_down = 0.0;                // m, the sea surface (ShipMotion's waterline)
     double collective_down_rate = 0.1;      // rad/s
@@ -64,6 +69,7 @@ public:
     double spot_velocity_north = 0, spot_velocity_east = 0, spot_velocity_down = 0;
     double contact_force = 0;    // N, the helicopter's gear normal force
     double roll = 0, pitch = 0;  // rad, the helicopter's attitude (envelope guard)
+    double roll_rate_p = 0, pitch_rate_q = 0;  // rad/s, body rates (SAS)
     bool position_valid = true;  // false: the position correction is held off (no fix yet)
 
     // ---- outputs ----
