@@ -37,3 +37,10 @@ add_dependencies(bench_puma_fmu Puma_fmu)
 # Puma trim sweep, 41 points 0-80 m/s (issue 4 goal: under 1 s).
 rotorsim_add_bench(bench_trim_sweep bench_trim_sweep.cpp)
 target_link_libraries(bench_trim_sweep PRIVATE rotorsim)
+
+# The main job (issue 6): the whole ship landing through the master, wall clock and real-time
+# factor (goal: under 5 s).
+rotorsim_add_bench(bench_ship_landing bench_ship_landing.cpp)
+target_compile_definitions(bench_ship_landing PRIVATE BENCH_MASTER="$<TARGET_FILE:rotorsim-master>"
+  BENCH_SSP="${ROTORSIM_SCENARIO_OUT}/ship_landing.ssp")
+add_dependencies(bench_ship_landing rotorsim-master ship_landing_ssp)
