@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "analysis/helicopter_linearise.hpp"
 #include "pilot/sycos.hpp"
 #include "puma_linear_model.hpp"
 
@@ -174,4 +175,25 @@ TEST(PumaInverseCheck, augmented_pilot_keeps_the_error_within_1_percent) {
     EXPECT_LT(r.max_heading_rate, 1e-3);
     EXPECT_GT(r.lag_hold, 0.5);  // the PD bias adds lag (documented)
     EXPECT_LT(r.lag_hold, 1.0);
+}
+
+// Cross-check against the analysis tool's linearisation (analysis::linearise_helicopter, the
+// library behind `rotorsim linearise puma --speed 20`): same trim, same steps, rotor states
+// eliminated quasi-statically, so the shipped model must agree with it.
+
+TEST(PumaLinearModel, shipped_file_agrees_with_the_analysis_tool) {
+    rotorsim::vehicle::HelicopterModel m(rotorsim::vehicle::builtin_configuration("puma"));
+    m.initialize(0);
+    rotorsim::analysis::FlightCondition fc;
+    fc.speed = 20.0;
+    const auto t = rotorsim::analysis::trim(m, fc);
+    const auto lin = rotorsim::analysis::linearise_helicopter(m, t);
+    const auto shipped = read_linear_model(shipped_file());
+    ASSERT_EQ(lin.steady.A.rows(), 9);
+    ASSERT_EQ(lin.steady.B.cols(), 4);
+    const double da = (lin.steady.A - shipped.A).cwiseAbs().maxCoeff() / shipped.A.cwiseAbs().maxCoeff();
+    const double db = (lin.steady.B - shipped.B).cwiseAbs().maxCoeff() / shipped.B.cwiseAbs().maxCoeff();
+    std::cout << "shipped vs analysis::linearise_helicopter: max |dA|/max|A| " << da << ", max |dB|/max|B| " << db << "\n";
+    EXPECT_LT(da, 1e-8);
+    EXPECT_LT(db, 1e-8);
 }
