@@ -27,7 +27,7 @@ LinearModelData linearise_vehicle(const std::string& vehicle, double speed) {
     const auto names = m.state_names();
     std::vector<double> x(t.state), xdot(n_full);
     Eigen::VectorXd x0(n);
-    x0 << t.u, t.w, t.q, t.pitch, t.v, t.p, t.roll, t.r, 0.0;
+    x0.head<9>() << t.u, t.w, t.q, t.pitch, t.v, t.p, t.roll, t.r, 0.0;
     for (int i = 0; i < n_rotor; ++i) x0(9 + i) = t.state[ro + 1 + static_cast<std::size_t>(i)];
     Eigen::VectorXd u0(4);
     u0 << t.collective, t.longitudinal_cyclic, t.lateral_cyclic, t.tail_collective;
@@ -43,7 +43,7 @@ LinearModelData linearise_vehicle(const std::string& vehicle, double speed) {
         m.derivatives(0.0, x, xdot);
         const Eigen::Vector3d er = math::euler_rates_from_body_rates(e, omega);
         d.resize(n);
-        d << xdot[0], xdot[2], xdot[4], er.y(), xdot[1], xdot[3], er.x(), xdot[5], er.z();
+        d.head<9>() << xdot[0], xdot[2], xdot[4], er.y(), xdot[1], xdot[3], er.x(), xdot[5], er.z();
         for (int i = 0; i < n_rotor; ++i) d(9 + i) = xdot[ro + 1 + static_cast<std::size_t>(i)];
     };
     using analysis::Perturbation;
