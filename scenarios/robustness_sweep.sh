@@ -7,6 +7,7 @@
 #
 #   scenarios/robustness_sweep.sh MASTER SHIP_LANDING.ssp PUMA.fmu OUT_DIR [sea_state]
 #
+# PILOT_SETS="pilot.x=v ..." adds --set options to every scenario run (pilot variations).
 # Prints one line per configuration and a summary naming the ones that do not land; exit status 0
 # when at least 9 of the 12 land (the issue's requirement), 1 otherwise.
 set -uo pipefail
@@ -37,6 +38,7 @@ printf "%-3s %-28s %-11s %8s %8s %8s %9s  %s\n" cfg change result t_td[s] err[m]
 for c in "${configs[@]}"; do
   IFS='|' read -r n what sets <<< "$c"
   puma_sets=() heli_sets=()
+  for s in ${PILOT_SETS:-}; do heli_sets+=(--set "$s"); done
   for s in $sets; do puma_sets+=(--set "$s"); heli_sets+=(--set "heli.$s"); done
   # The trim of this configuration, from Puma.fmu itself.
   if ! "$master" run "$puma" --stop 0.01 --step 0.01 --no-progress --set start_trimmed=true --set trim_speed=40 \
