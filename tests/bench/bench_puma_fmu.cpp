@@ -1,6 +1,7 @@
 // Real-time factor of Puma.fmu (15 blade segments, 0.01 s communication step) through its C ABI,
 // as an importer runs it, against the same model integrated natively in this process (the
 // reference: what the FMU layer costs on top). Issue 3 goal: at least 200x real time on one core.
+// The flight: trimmed level flight at 40 m/s with the trimmed controls held (the FMU's start).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -8,21 +9,20 @@
 
 #include "fmu_loader.hpp"
 #include "ode/rk4.hpp"
-#include "vehicle/helicopter_model.hpp"
+#include "analysis/trimmed_helicopter.hpp"
 
 using namespace rotorsim;
 using Clock = std::chrono::steady_clock;
 
 namespace {
-constexpr double kStep = 0.01, kSeconds = 20.0;
-const double kCollective = 15.15 * M_PI / 180, kTail = 9.5 * M_PI / 180;  // hover guess (spec §4.10, §6.3)
+constexpr double kStep = 0.01, kSeconds = 20.0, kSpeed = 40.0;
 
 double fmu_run() {
     test::LoadedFmu fmu(ROTORSIM_PUMA_FMU);
     fmi2Component c = fmu.instantiate();
-    const fmi2ValueReference params[] = {fmu.vr("initial_altitude")};
-    const double altitude = 500;
-    fmu.api().SetReal(c, params, 1, &altitude);
+    const fmi2ValueReference params[] = {fmu.vr("initial_altitude"), fmu.vr("trim_speed")};
+    const double values[] = {500, kSpeed};
+    fmu.api().SetReal(c, params, 2, values);
     const fmi2ValueReference contact = fmu.vr("contact_mode");
     const fmi2Integer none = 0;
     fmu.api().SetInteger(c, &contact, 1, &none);
@@ -30,14 +30,16 @@ double fmu_run() {
         std::printf("initialization failed:\n%s", fmu.log_text().c_str());
         return 0;
     }
-    const fmi2ValueReference inputs[] = {fmu.vr("collective"), fmu.vr("tail_collective")};
-    const double values[] = {kCollective, kTail};
+    const fmi2ValueReference inputs[] = {fmu.vr("collective"), fmu.vr("longitudinal_cyclic"),
+                                         fmu.vr("lateral_cyclic"), fmu.vr("tail_collective")};
+    double controls[4];
+    fmu.api().GetReal(c, inputs, 4, controls);  // the trimmed controls
     const auto outputs = test::real_output_vrs(fmu.md());
     std::vector<double> y(outputs.size());
     const auto t0 = Clock::now();
     const int n = static_cast<int>(std::lround(kSeconds / kStep));
     for (int i = 0; i < n; ++i) {
-        fmu.api().SetReal(c, inputs, 2, values);
+        fmu.api().SetReal(c, inputs, 4, controls);
         if (fmu.api().DoStep(c, i * kStep, kStep, fmi2True) != fmi2OK) {
             std::printf("DoStep failed at t = %g:\n%s", i * kStep, fmu.log_text().c_str());
             return 0;
@@ -50,11 +52,10 @@ double fmu_run() {
 }
 
 double native_run() {
-    vehicle::HelicopterModel m(vehicle::builtin_configuration("puma"));
+    analysis::TrimmedHelicopterModel m(vehicle::builtin_configuration("puma"));
     m.contact_mode = 0;
     m.initial_altitude = 500;
-    m.collective = kCollective;
-    m.tail_collective = kTail;
+    m.trim_speed = kSpeed;
     m.initialize(0);
     std::vector<double> x(m.state_size());
     m.initial_state(x);
@@ -78,7 +79,8 @@ int main() {
         best_fmu = std::max(best_fmu, fmu_run());
         best_native = std::max(best_native, native_run());
     }
-    std::printf("Puma.fmu, 15 segments, 200 azimuth steps/rev, 0.01 s communication step, %g s flight:\n", kSeconds);
+    std::printf("Puma.fmu, 15 segments, 200 azimuth steps/rev, 0.01 s communication step, %g s of trimmed flight at %g m/s:\n",
+                kSeconds, kSpeed);
     std::printf("  through the FMI C ABI : %7.1f x real time\n", best_fmu);
     std::printf("  native model (ref)    : %7.1f x real time\n", best_native);
     std::printf("  FMU / native          : %7.3f\n", best_fmu / best_native);
