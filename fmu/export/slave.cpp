@@ -183,6 +183,7 @@ fmi2Status Slave::exit_initialization_mode() {
     state_ = MachineState::stepComplete;
     log(fmi2OK, "initialized at t = " + std::to_string(time_) + " s with " + std::to_string(x_.size()) +
                     " continuous states");
+    if (const std::string report = model_->initialization_report(); !report.empty()) log(fmi2OK, report);
     return fmi2OK;
 }
 

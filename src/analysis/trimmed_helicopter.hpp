@@ -41,6 +41,8 @@ public:
     void initialize(double start_time) override;
     void initial_state(std::span<double> x) const override;
     const TrimResult* last_trim() const { return trimmed_ ? &trim_ : nullptr; }
+    // The start trim's convergence report (logged by the FMU at initialization).
+    std::string initialization_report() const override { return trimmed_ ? trim_.message : std::string(); }
 
 private:
     static constexpr int kAverageSamples = 8;  // TrimOptions::revolution_average_samples

@@ -47,6 +47,10 @@ public:
     // azimuth steps matter); 0 means "use the variable-step CVODE integrator".
     virtual double fixed_step() const { return 0.0; }
 
+    // A report of what initialize() found (e.g. eigenvalues, a trim), for the driver to log;
+    // empty when there is nothing to say. The FMU logs it under logEvents after initialization.
+    virtual std::string initialization_report() const { return {}; }
+
     // Save or restore everything beyond x, inputs, parameters and time that the model needs to
     // continue exactly (random-generator state, delay buffers, derived data). One function serves
     // both directions; see StateArchive.

@@ -59,6 +59,8 @@ public:
     double phase1_end = 0, phase2_start = 0, phase2_end = 0, phase3_start = 0, phase3_end = 0;
     double descent_height = 0;
     std::string eigenvalue_report;
+    // Logged by the FMU at start-up (issue 6: the constrained system's eigenvalues).
+    std::string initialization_report() const override { return eigenvalue_report; }
 
     // ---- inputs ----
     double position_north = 0, position_east = 0, position_down = 0;  // measured (GPS), m

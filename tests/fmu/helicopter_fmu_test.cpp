@@ -133,3 +133,25 @@ TEST_P(HelicopterFmu, a_trim_that_cannot_converge_refuses_initialization_with_th
 
 INSTANTIATE_TEST_SUITE_P(Helicopters, HelicopterFmu, testing::Values("Puma", "Bo105"),
                          [](const auto& info) { return std::string(info.param); });
+
+// Issue 6: "The constrained system's eigenvalues are computed at start-up and logged"; the
+// helicopters log their start trim the same way (Model::initialization_report, logEvents).
+TEST(StartUpReports, pilot_logs_its_constrained_eigenvalues_and_the_helicopter_its_trim) {
+    LoadedFmu pilot(std::string(ROTORSIM_FMU_DIR) + "/SycosPilot.fmu");
+    fmi2Component c = pilot.instantiate("pilot", true);
+    ASSERT_EQ(initialize(pilot.api(), c, default_experiment(pilot.md())), fmi2OK) << pilot.log_text();
+    EXPECT_NE(pilot.log_text().find("SYCOS constrained system at 20 m/s"), std::string::npos) << pilot.log_text();
+    pilot.api().FreeInstance(c);
+
+    LoadedFmu puma(std::string(ROTORSIM_FMU_DIR) + "/Puma.fmu");
+    c = puma.instantiate("puma", true);
+    ASSERT_EQ(initialize(puma.api(), c, {}), fmi2OK);
+    EXPECT_NE(puma.log_text().find("converged"), std::string::npos) << puma.log_text();
+    puma.api().FreeInstance(c);
+    // With logging off nothing of it is sent (debug categories follow loggingOn).
+    LoadedFmu quiet(std::string(ROTORSIM_FMU_DIR) + "/Puma.fmu");
+    c = quiet.instantiate("quiet", false);
+    ASSERT_EQ(initialize(quiet.api(), c, {}), fmi2OK);
+    EXPECT_TRUE(quiet.log().empty()) << quiet.log_text();
+    quiet.api().FreeInstance(c);
+}
