@@ -159,6 +159,18 @@ void SycosPilotModel::end_of_step(double t0, double t1, std::span<double>) {
 }
 
 void SycosPilotModel::archive(model::StateArchive& ar) {
+    // A fixed layout whatever the instance has done so far: a restore may go into a fresh
+    // instance (another process, after fmi2DeSerializeFMUstate) that has not built its controller
+    // yet; the parameters are restored before this call, so build it from them, then restore its
+    // dynamic state over it.
+    bool has_controller = static_cast<bool>(controller_);
+    ar.io(has_controller);
+    double start_time = start_time_;
+    ar.io(start_time);
+    if (ar.restoring()) {
+        if (has_controller && !controller_) initialize(start_time);
+        if (!has_controller) controller_.reset();
+    }
     ar.io(time_);
     ar.io(on_deck), ar.io(touchdown_time), ar.io(touchdown_collective_), ar.io(touchdown_tail_);
     ar.io(delta_collective), ar.io(delta_longitudinal_cyclic), ar.io(delta_lateral_cyclic), ar.io(delta_tail_collective);
