@@ -27,4 +27,4 @@ end=$(date +%s.%N)
 echo "ship landing, sea state $sea_state: $(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.2f s wall clock for 190 s (%.0fx real time)", b - a, 190 / (b - a) }')"
 awk -F, -f scenarios/ship_landing_summary.awk results/ship_landing.csv || true
 gnuplot -e "csv='results/ship_landing.csv'; out='results'" scenarios/ship_landing_plots.gp
-echo "results: results/ship_landing.csv, results/trajectory.svg, results/velocities.svg, results/controls.svg"
+echo "results: results/ship_landing.csv, results/trajectory.svg, results/approach.svg, results/velocities.svg, results/controls.svg"
