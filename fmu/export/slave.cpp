@@ -214,58 +214,48 @@ const Variable* Slave::lookup(VarType type, fmi2ValueReference vr, const char* f
 
 // ---- get -----------------------------------------------------------------------------------
 
-#define ROTORSIM_GET_PROLOGUE(fn)                                                               \
-    if (n > 0 && (!vr || !value)) return log(fmi2Error, fn ": NULL array");                    \
-    if (state_ == MachineState::initializationMode) {                                           \
-        try {                                                                                   \
-            prepare_if_needed();                                                                \
-        } catch (const std::exception& e) {                                                     \
-            return fail(fmi2Error, std::string("initialization failed: ") + e.what());          \
-        }                                                                                       \
+template <class Value, class Load>
+fmi2Status Slave::get_typed(VarType type, const char* function, const fmi2ValueReference vr[], size_t n,
+                            Value value[], Load load) {
+    if (n > 0 && (!vr || !value)) return log(fmi2Error, std::string(function) + ": NULL array");
+    if (state_ == MachineState::initializationMode) {
+        // Initial unknowns are computed from the parameters set so far.
+        try {
+            prepare_if_needed();
+        } catch (const std::exception& e) {
+            return fail(fmi2Error, std::string("initialization failed: ") + e.what());
+        }
     }
-
-fmi2Status Slave::get_real(const fmi2ValueReference vr[], size_t n, fmi2Real value[]) {
-    ROTORSIM_GET_PROLOGUE("fmi2GetReal")
     for (size_t i = 0; i < n; ++i) {
-        const Variable* v = lookup(VarType::Real, vr[i], "fmi2GetReal");
+        const Variable* v = lookup(type, vr[i], function);
         if (!v) return fmi2Error;
-        value[i] = v->real();
+        value[i] = load(*v, i);
     }
     return fmi2OK;
+}
+
+fmi2Status Slave::get_real(const fmi2ValueReference vr[], size_t n, fmi2Real value[]) {
+    return get_typed(VarType::Real, "fmi2GetReal", vr, n, value, [](const Variable& v, size_t) { return v.real(); });
 }
 
 fmi2Status Slave::get_integer(const fmi2ValueReference vr[], size_t n, fmi2Integer value[]) {
-    ROTORSIM_GET_PROLOGUE("fmi2GetInteger")
-    for (size_t i = 0; i < n; ++i) {
-        const Variable* v = lookup(VarType::Integer, vr[i], "fmi2GetInteger");
-        if (!v) return fmi2Error;
-        value[i] = v->integer();
-    }
-    return fmi2OK;
+    return get_typed(VarType::Integer, "fmi2GetInteger", vr, n, value,
+                     [](const Variable& v, size_t) { return v.integer(); });
 }
 
 fmi2Status Slave::get_boolean(const fmi2ValueReference vr[], size_t n, fmi2Boolean value[]) {
-    ROTORSIM_GET_PROLOGUE("fmi2GetBoolean")
-    for (size_t i = 0; i < n; ++i) {
-        const Variable* v = lookup(VarType::Boolean, vr[i], "fmi2GetBoolean");
-        if (!v) return fmi2Error;
-        value[i] = v->boolean() ? fmi2True : fmi2False;
-    }
-    return fmi2OK;
+    return get_typed(VarType::Boolean, "fmi2GetBoolean", vr, n, value,
+                     [](const Variable& v, size_t) { return v.boolean() ? fmi2True : fmi2False; });
 }
 
 fmi2Status Slave::get_string(const fmi2ValueReference vr[], size_t n, fmi2String value[]) {
-    ROTORSIM_GET_PROLOGUE("fmi2GetString")
+    // The strings stay alive in string_results_ until the next call (facts note section 11).
     string_results_.assign(n, {});
-    for (size_t i = 0; i < n; ++i) {
-        const Variable* v = lookup(VarType::String, vr[i], "fmi2GetString");
-        if (!v) return fmi2Error;
-        string_results_[i] = v->string();
-    }
-    for (size_t i = 0; i < n; ++i) value[i] = string_results_[i].c_str();
-    return fmi2OK;
+    return get_typed(VarType::String, "fmi2GetString", vr, n, value, [this](const Variable& v, size_t i) {
+        string_results_[i] = v.string();
+        return static_cast<fmi2String>(string_results_[i].c_str());
+    });
 }
-#undef ROTORSIM_GET_PROLOGUE
 
 // ---- set -----------------------------------------------------------------------------------
 

@@ -70,6 +70,9 @@ private:
     void archive_slave(model::StateArchive& ar);
     const Variable* lookup(VarType type, fmi2ValueReference vr, const char* function);
     fmi2Status check_settable(const Variable& v);
+    template <class Value, class Load>
+    fmi2Status get_typed(VarType type, const char* function, const fmi2ValueReference vr[], size_t n, Value value[],
+                         Load load);
     template <class Value, class Store>
     fmi2Status set_typed(VarType type, const char* function, const fmi2ValueReference vr[], size_t n,
                          const Value value[], Store store);
