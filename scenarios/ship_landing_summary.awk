@@ -8,6 +8,7 @@ BEGIN {
     if (max_sink == "") max_sink = 1.5
     if (max_heading == "") max_heading = 10.0
     deg = 180 / 3.14159265358979323846
+    # the servo positions (Actuators.fmu channels 1-4) are the helicopter's controls
     split("collective longitudinal_cyclic lateral_cyclic tail_collective", ctl, " ")
     td = 0; nan = 0; rows = 0; phase_prev = 1
 }
@@ -16,7 +17,7 @@ NR == 1 {
     need = "heli.north heli.east heli.heading heli.contact_force heli.gear_closing_speed heli.roll ship.spot_position_north ship.spot_position_east pilot.phase"
     n = split(need, nd, " ")
     for (i = 1; i <= n; i++) if (!(nd[i] in c)) { print "summary: column " nd[i] " missing" > "/dev/stderr"; exit 2 }
-    for (k = 1; k <= 4; k++) if (!(("pilot." ctl[k]) in c)) { print "summary: column pilot." ctl[k] " missing" > "/dev/stderr"; exit 2 }
+    for (k = 1; k <= 4; k++) if (!(("actuators.ch" k "_position") in c)) { print "summary: column actuators.ch" k "_position missing" > "/dev/stderr"; exit 2 }
     next
 }
 {
@@ -26,7 +27,7 @@ NR == 1 {
     ph = $(c["pilot.phase"])
     if (ph != phase_prev) { phase_start[ph] = t; phase_prev = ph }
     for (k = 1; k <= 4; k++) {
-        v = $(c["pilot." ctl[k]])
+        v = $(c["actuators.ch" k "_position"])
         if (rows == 1) { u0[k] = v; peak[k] = 0; rate[k] = 0 }
         else if (!td) {
             if (abs(v - u0[k]) > peak[k]) peak[k] = abs(v - u0[k])
@@ -56,7 +57,7 @@ END {
     } else {
         printf "no touchdown by %.2f s\n", end_t
     }
-    printf "peak control activity before touchdown (from the trim; max rate):\n"
+    printf "peak control activity before touchdown (servo positions, from the trim; max rate):\n"
     for (k = 1; k <= 4; k++) printf "  %-20s %6.2f deg  %7.2f deg/s\n", ctl[k], peak[k] * deg, rate[k] * deg
     printf "end of run %.2f s, roll %.2f deg; NaN/inf values: %d\n", end_t, end_roll, nan
     ok = td && err < max_error && sink < max_sink && abs(psi) < max_heading && nan == 0

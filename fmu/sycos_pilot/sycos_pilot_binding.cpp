@@ -12,7 +12,7 @@ namespace rotorsim::fmu {
 const FmuDefinition& fmu_definition() {
     static const FmuDefinition definition{
         "SycosPilot",
-        "{3c7e9b12-5a4d-4e8f-9d61-8b2f0a7c5e34}",
+        "{3c7e9b12-5a4d-4e8f-9d61-8b2f0a7c5e35}",
         [](const std::string& resources) { return std::make_unique<pilot::SycosPilotModel>(resources); },
         [](model::Model& base, VariableTable& t) {
             auto& m = static_cast<pilot::SycosPilotModel&>(base);
@@ -65,6 +65,18 @@ const FmuDefinition& fmu_definition() {
                 .describe("Roll-rate damper on the lateral cyclic (0 = off, the thesis's pilot), rad per rad/s", "s");
             t.real(24, "sas_pitch_rate_gain", m.sas_pitch_rate_gain, C::parameter, V::fixed)
                 .describe("Pitch-rate damper on the longitudinal cyclic (0 = off), rad per rad/s", "s");
+            t.boolean(25, "roll_pd_on", g.roll_pd, C::parameter, V::fixed)
+                .describe("Roll PD inside the linear model, the lateral counterpart of the pitch PD (not in the thesis)");
+            t.real(26, "roll_rate_gain", g.roll_rate_gain, C::parameter, V::fixed)
+                .describe("K_p of the roll PD, rad per rad/s", "s");
+            t.real(27, "roll_attitude_gain", g.roll_attitude_gain, C::parameter, V::fixed)
+                .describe("K_phi of the roll PD, rad per rad", "1");
+            t.real(28, "servo_time_constant", g.servo_time_constant, C::parameter, V::fixed)
+                .describe("Time constant of the first-order servos the pilot's lead compensates (0 = none; "
+                          "Actuators.fmu: 1/bandwidth)", "s");
+            t.real(29, "correction_fade_in", m.correction_fade_in, C::parameter, V::fixed)
+                .describe("The position correction fades in over this time after the first valid position "
+                          "(so the first GPS fix does not step the controls); 0 = at once", "s");
             t.real(21, "max_attitude", m.max_attitude, C::parameter, V::fixed)
                 .describe("Flight-envelope guard: the step fails when |roll| or |pitch| exceeds this", "rad", "deg");
             t.real(22, "water_down", m.water_down, C::parameter, V::fixed)

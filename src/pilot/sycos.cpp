@@ -200,6 +200,18 @@ Eigen::Vector4d DelayLine::push(const Eigen::Vector4d& v) {
     return out;
 }
 
+Eigen::VectorXd DelayLine::flat() const {
+    Eigen::VectorXd v(4 * static_cast<Eigen::Index>(buffer_.size()));
+    for (std::size_t i = 0; i < buffer_.size(); ++i) v.segment<4>(4 * static_cast<Eigen::Index>(i)) = buffer_[i];
+    return v;
+}
+
+void DelayLine::set_flat(const Eigen::VectorXd& v) {
+    if (v.size() != 4 * static_cast<Eigen::Index>(buffer_.size()))
+        throw std::invalid_argument("delay line: state of the wrong length");
+    for (std::size_t i = 0; i < buffer_.size(); ++i) buffer_[i] = v.segment<4>(4 * static_cast<Eigen::Index>(i));
+}
+
 namespace {
 template <class M>
 void io_matrix(model::StateArchive& ar, M& m) {
@@ -241,21 +253,27 @@ SycosController::SycosController(const LinearModelData& model, const SycosGains&
                                  const Eigen::Vector3d& initial_velocity)
     : inv_(model), g_(gains), delay_(delay_samples(gains), Eigen::Vector4d::Zero()) {
     if (!(g_.crossover > 0)) throw std::invalid_argument("SYCOS: crossover gain must be > 0");
+    if (!(g_.servo_time_constant >= 0) || !std::isfinite(g_.servo_time_constant))
+        throw std::invalid_argument("SYCOS: servo_time_constant must be >= 0 s");
+    servo_pole_ = g_.servo_time_constant > 0 ? std::exp(-g_.step / g_.servo_time_constant) : 0.0;
     const auto& m = inv_.model();
     for (int j = 0; j < 3; ++j) trim_gain_.col(j) = inv_.linear_trim(Eigen::Vector3d::Unit(j)).x;
     const auto t0 = inv_.linear_trim(initial_velocity - inv_.trim_earth_velocity());
     x_trim0_ = t0.x;
     u_trim0_ = t0.u;
     x_ = x_trim0_;
-    // Pitch PD row on x (theta1s): K_q q + K_theta Theta, with the sign of the model's pitch response.
+    // Attitude PD rows on x: theta1s from (q, Theta), theta1c from (p, Phi), each with the sign of
+    // the model's response to its control.
     K_.setZero();
     if (g_.pitch_pd) {
-        K_(2) = inv_.pitch_sign() * g_.pitch_rate_gain;
-        K_(3) = inv_.pitch_sign() * g_.pitch_attitude_gain;
+        K_(1, 2) = inv_.pitch_sign() * g_.pitch_rate_gain;
+        K_(1, 3) = inv_.pitch_sign() * g_.pitch_attitude_gain;
     }
-    Eigen::Matrix<double, 4, 9> EK = Eigen::Matrix<double, 4, 9>::Zero();
-    EK.row(1) = K_;
-    Acl_ = m.A - m.B * (inv_.Dbar().inverse() * inv_.Cbar() - EK);
+    if (g_.roll_pd) {
+        K_(2, 5) = inv_.roll_sign() * g_.roll_rate_gain;
+        K_(2, 6) = inv_.roll_sign() * g_.roll_attitude_gain;
+    }
+    Acl_ = m.A - m.B * (inv_.Dbar().inverse() * inv_.Cbar() - K_);
     Bcl_ = m.B;
     Eigen::MatrixXd aug = Eigen::MatrixXd::Zero(13, 13);
     aug.block<9, 9>(0, 0) = Acl_ * g_.step;
@@ -281,7 +299,24 @@ void SycosController::archive(model::StateArchive& ar) {
     io_matrix(ar, vcorr_);
     ar.io(heading_integral_);
     ar.io(d_tail_);
+    io_matrix(ar, du_previous_);
     delay_.archive(ar);
+}
+
+Eigen::VectorXd SycosController::dynamic_state() const {
+    const Eigen::VectorXd d = delay_.flat();
+    Eigen::VectorXd z(14 + d.size());
+    z << x_, heading_integral_, du_previous_, d;
+    return z;
+}
+
+void SycosController::set_dynamic_state(const Eigen::VectorXd& z) {
+    const Eigen::Index n = 14 + 4 * delay_.samples();
+    if (z.size() != n) throw std::invalid_argument("SYCOS: dynamic state must have " + std::to_string(n) + " entries");
+    x_ = z.head<9>();
+    heading_integral_ = z(9);
+    du_previous_ = z.segment<4>(10);
+    delay_.set_flat(z.tail(n - 14));
 }
 
 double SycosController::heading_hold(const PilotMeasurement& y, const PilotReference& ref) {
@@ -296,22 +331,22 @@ Eigen::Vector4d SycosController::step(const PilotMeasurement& y, const PilotRefe
     // Position correction (7.37), per axis; V is the measured speed (no wind in the thesis: ground
     // speed = airspeed), tanh(V0/V) -> 1 as V -> 0.
     vcorr_.setZero();
-    if (g_.position_correction && y.position_valid) {
+    if (g_.position_correction && y.position_weight > 0) {
         const double v = y.velocity.norm();
         const double f = v > 1e-9 ? std::tanh(g_.correction_speed / v) : 1.0;
-        vcorr_ = -g_.position_gain * (y.position - ref.position) * f;
+        vcorr_ = -g_.position_gain * std::min(y.position_weight, 1.0) * (y.position - ref.position) * f;
     }
     error_.head<3>() = ref.velocity + vcorr_ - y.velocity;
     error_(3) = ref.heading_rate - y.heading_rate;
     ybar_ = g_.crossover * delay_.push(error_);  // k e^(-tau s) e
 
-    // The pitch PD holds the linear model's attitude at its linear trim for the current reference
-    // velocity (Theta_trim(y_ref), q = 0), so steady tracking is unchanged by it.
+    // The attitude PD holds the linear model's attitude at its linear trim for the current
+    // reference velocity (Theta_trim(y_ref), Phi_trim(y_ref), zero rates), so steady tracking is
+    // unchanged by it.
     const Eigen::Vector3d dv = ref.velocity - inv_.trim_earth_velocity();
     const Eigen::Matrix<double, 9, 1> x_ref = trim_gain_ * dv;
-    Eigen::Vector4d u_ext = inv_.Dbar().inverse() * ybar_;
-    u_ext(1) -= K_.dot(x_ref);
-    u_inv_ = inv_.controls(ybar_, x_) + Eigen::Vector4d(0, K_.dot(x_ - x_ref), 0, 0);
+    const Eigen::Vector4d u_ext = inv_.Dbar().inverse() * ybar_ - K_ * x_ref;
+    u_inv_ = inv_.controls(ybar_, x_) + K_ * (x_ - x_ref);
     x_ = Phi_ * x_ + Gamma_ * u_ext;
 
     // Heading PID (7.35) on the measured heading. Table 7.6 prints K_r, K_psi1, K_psi2 all negative
@@ -321,7 +356,14 @@ Eigen::Vector4d SycosController::step(const PilotMeasurement& y, const PilotRefe
     d_tail_ = heading_hold(y, ref);
     Eigen::Vector4d du = u_inv_ - u_trim0_;
     du(3) += d_tail_;
-    return du;
+    // Servo lead: the command that brings a first-order servo, held over the step, from u_(k-1)
+    // to u_k in one step. It amplifies steps of u (a GPS fix moving the position correction) by
+    // 1/(1 - a) in the command; the servo's position carries u itself. A lead on the
+    // internal-model part alone (smooth) is not an option: the loop analysis shows the crossover
+    // and model parts must see the same servo, or the velocity loop oscillates at ~0.7 rad/s.
+    const Eigen::Vector4d command = (du - servo_pole_ * du_previous_) / (1.0 - servo_pole_);
+    du_previous_ = du;
+    return command;
 }
 
 }  // namespace rotorsim::pilot

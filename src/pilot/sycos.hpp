@@ -77,6 +77,8 @@ public:
     // The sign of the pitch-acceleration response to theta1s (the pitch PD's sign: positive
     // gains damp when positive theta1s pitches nose-down, i.e. B(q, theta1s) < 0).
     double pitch_sign() const { return m_.B(2, 1) <= 0 ? 1.0 : -1.0; }
+    // The same for the roll PD: positive gains damp when B(p, theta1c) < 0.
+    double roll_sign() const { return m_.B(5, 2) <= 0 ? 1.0 : -1.0; }
     // A short text of the eigenvalues (for logging).
     std::string eigenvalue_report() const;
 
@@ -99,6 +101,9 @@ public:
     Eigen::Vector4d push(const Eigen::Vector4d& v);
     int samples() const { return n_; }
     void archive(model::StateArchive& ar);
+    // The samples in the line, oldest first, flattened (4 per sample); set_flat takes the same layout.
+    Eigen::VectorXd flat() const;
+    void set_flat(const Eigen::VectorXd& v);
 
 private:
     int n_;
@@ -113,11 +118,25 @@ struct SycosGains {
     bool pitch_pd = true;
     double pitch_rate_gain = 0.1;      // K_q, rad/(rad/s)
     double pitch_attitude_gain = 0.5;  // K_theta, rad/rad
+    // Roll PD inside the linear model, the lateral counterpart of the pitch PD (not in the thesis):
+    // d theta1c = K_p p + K_phi (Phi - Phi_trim(y_ref)). It damps the inverse's roll zero dynamics,
+    // which the rotor's flapping lag otherwise drives unstable through the delay (see
+    // pilot/closed_loop.hpp and the robustness analysis in tests/unit/pilot).
+    bool roll_pd = false;
+    double roll_rate_gain = 0.0;       // K_p, rad/(rad/s)
+    double roll_attitude_gain = 0.0;   // K_phi, rad/rad
     // Heading PID on the measured heading (7.35), magnitudes of Table 7.6 (see the .cpp on signs).
     bool heading_pid = true;
     double yaw_rate_gain = 0.75;        // |K_r|, rad/(rad/s)
     double heading_gain = 0.7;          // |K_psi1|, rad/rad
     double heading_integral_gain = 0.1; // |K_psi2|, rad/(rad s)
+    // Servo lead (not in the thesis, which flew without servos): the pilot's learned response
+    // includes the first-order servos between it and the rotor, the lead equalisation of the
+    // crossover model (McRuer & Krendel: the pilot cancels the controlled element's lags so the
+    // open loop stays k e^(-tau s)/s). Each step's command c_k = (u_k - a u_(k-1)) / (1 - a),
+    // a = exp(-step / T), puts a first-order servo of time constant T, held over the step, at
+    // exactly u_k one step later. 0: no lead (the servos are ideal or absent).
+    double servo_time_constant = 0.0;   // T, s
     // Position correction (7.37): V_corr = -K_p (x - x_ref) tanh(V0 / V).
     bool position_correction = true;
     double position_gain = 0.35;        // K_p, 1/s
@@ -129,7 +148,9 @@ struct PilotMeasurement {
     Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // earth, m/s
     Eigen::Vector3d position = Eigen::Vector3d::Zero();  // earth, m
     double heading = 0, heading_rate = 0, yaw_rate = 0;   // rad, rad/s (Euler rate), rad/s (body r)
-    bool position_valid = true;                           // false: no position correction this step
+    // How much the position correction counts, 0..1: 0 without a valid position; a pilot model
+    // fades it in after the first fix so that the fix does not step the controls.
+    double position_weight = 1.0;
 };
 struct PilotReference {
     Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
@@ -157,10 +178,17 @@ public:
     const Eigen::Vector3d& velocity_correction() const { return vcorr_; }
     const Eigen::Vector4d& inverse_controls() const { return u_inv_; } // incl. the pitch PD
     double heading_control() const { return d_tail_; }
+    const Eigen::Vector4d& increments() const { return du_previous_; }  // u_k (step() returns its servo-lead command)
     // Eigenvalues of the pilot's internal closed loop (A_c with the pitch PD), for logging.
     std::vector<std::complex<double>> internal_eigenvalues() const;
     // Save or restore the dynamic state (linear model, delay line, heading integral, diagnostics).
     void archive(model::StateArchive& ar);
+    // The states that carry the controller's dynamics from one step to the next, as one vector:
+    // (internal linear model x (9), heading integral (1), previous control increments (4, the
+    // servo lead's memory), delay line oldest first (4 per sample)).
+    // For analysis of the controller as a linear system (pilot/closed_loop.hpp).
+    Eigen::VectorXd dynamic_state() const;
+    void set_dynamic_state(const Eigen::VectorXd& z);
 
 private:
     ConstrainedInverse inv_;
@@ -169,12 +197,14 @@ private:
     Eigen::Vector4d u_trim0_;
     Eigen::Matrix<double, 9, 9> Phi_, Acl_;       // exact ZOH discretisation of the internal loop
     Eigen::Matrix<double, 9, 4> Gamma_, Bcl_;
-    Eigen::Matrix<double, 1, 9> K_;               // pitch PD row (theta1s) on x
+    Eigen::Matrix<double, 4, 9> K_;               // attitude PD inside the model: rows theta1s (pitch), theta1c (roll)
     Eigen::Matrix<double, 9, 3> trim_gain_;       // d x_trim / d dv (linear trim is linear in dv)
     DelayLine delay_;
     Eigen::Vector4d error_ = Eigen::Vector4d::Zero(), ybar_ = Eigen::Vector4d::Zero(), u_inv_ = Eigen::Vector4d::Zero();
     Eigen::Vector3d vcorr_ = Eigen::Vector3d::Zero();
     double heading_integral_ = 0, d_tail_ = 0;
+    Eigen::Vector4d du_previous_ = Eigen::Vector4d::Zero();  // u_(k-1) of the servo lead
+    double servo_pole_ = 0;                                   // a = exp(-step / T), 0 without lead
 };
 
 }  // namespace rotorsim::pilot

@@ -55,6 +55,8 @@ void SycosPilotModel::initialize(double start_time) {
     delta_collective = delta_longitudinal_cyclic = delta_lateral_cyclic = delta_tail_collective = 0;
     on_deck = false;
     touchdown_time = -1;
+    position_valid_since_ = -1;
+    if (!(correction_fade_in >= 0) || !std::isfinite(correction_fade_in)) throw model::ModelError("correction_fade_in must be >= 0 s");
     if (!(touchdown_force > 0)) throw model::ModelError("touchdown_force must be > 0");
     if (!(collective_down_rate >= 0)) throw model::ModelError("collective_down_rate must be >= 0");
     set_reference_outputs(start_time);
@@ -113,11 +115,13 @@ void SycosPilotModel::end_of_step(double t0, double t1, std::span<double>) {
     y.position = Eigen::Vector3d(position_north, position_east, position_down);
     y.velocity = Eigen::Vector3d(velocity_north, velocity_east, velocity_down);
     y.heading = heading, y.heading_rate = heading_rate, y.yaw_rate = yaw_rate;
-    y.position_valid = position_valid;
+    if (!position_valid) position_valid_since_ = -1;
+    else if (position_valid_since_ < 0) position_valid_since_ = t0;
     if (on_deck) {
         // Stop flying: hold the cyclic, lower the collective, keep the heading with the PID.
         const double lowered = std::min(collective_down_rate * (t1 - touchdown_time), collective_down_travel);
         delta_collective = touchdown_collective_ - lowered;
+        delta_longitudinal_cyclic = touchdown_longitudinal_, delta_lateral_cyclic = touchdown_lateral_;
         PilotReference ref;
         ref.heading = reference_heading;
         double pid = 0;
@@ -135,14 +139,19 @@ void SycosPilotModel::end_of_step(double t0, double t1, std::span<double>) {
         ref.position = Eigen::Vector3d(reference_north, reference_east, reference_down);
         ref.velocity = Eigen::Vector3d(reference_velocity_north, reference_velocity_east, reference_velocity_down);
         ref.heading = reference_heading, ref.heading_rate = reference_heading_rate;
+        if (position_valid_since_ < 0) y.position_weight = 0;
+        else if (correction_fade_in > 0) y.position_weight = std::clamp((t - position_valid_since_) / correction_fade_in, 0.0, 1.0);
+        else y.position_weight = 1;
         const Eigen::Vector4d du = controller_->step(y, ref);
         const auto& B = controller_->inverse().model().B;
         const double sp = B(5, 2) >= 0 ? 1.0 : -1.0, sq = B(2, 1) >= 0 ? 1.0 : -1.0;
         delta_collective = du(0), delta_longitudinal_cyclic = du(1) - sq * sas_pitch_rate_gain * pitch_rate_q,
         delta_lateral_cyclic = du(2) - sp * sas_roll_rate_gain * roll_rate_p, delta_tail_collective = du(3);
     }
-    touchdown_collective_ = delta_collective;
-    touchdown_tail_ = delta_tail_collective - controller_->heading_control();
+    // Held after touchdown: the increments themselves, not the servo-lead commands that carry them.
+    touchdown_collective_ = controller_->increments()(0);
+    touchdown_longitudinal_ = controller_->increments()(1), touchdown_lateral_ = controller_->increments()(2);
+    touchdown_tail_ = controller_->increments()(3) - controller_->heading_control();
     for (double v : {delta_collective, delta_longitudinal_cyclic, delta_lateral_cyclic, delta_tail_collective})
         if (!std::isfinite(v))
             throw model::ModelError("SYCOS pilot: control increment is not finite at t = " + std::to_string(t1) + " s");
@@ -172,7 +181,9 @@ void SycosPilotModel::archive(model::StateArchive& ar) {
         if (!has_controller) controller_.reset();
     }
     ar.io(time_);
+    ar.io(position_valid_since_);
     ar.io(on_deck), ar.io(touchdown_time), ar.io(touchdown_collective_), ar.io(touchdown_tail_);
+    ar.io(touchdown_longitudinal_), ar.io(touchdown_lateral_);
     ar.io(delta_collective), ar.io(delta_longitudinal_cyclic), ar.io(delta_lateral_cyclic), ar.io(delta_tail_collective);
     if (controller_) controller_->archive(ar);
 }

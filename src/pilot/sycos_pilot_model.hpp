@@ -48,6 +48,9 @@ public:
     double sas_pitch_rate_gain = 0.0;   // rad/(rad/s)
     double max_attitude = 60.0 * 3.14159265358979323846 / 180.0;  // rad
     double water_down = 0.0;                // m, the sea surface (ShipMotion's waterline)
+    // The position correction fades in linearly over this time after the position becomes valid
+    // (the first GPS fix), so that the fix's position error does not step the controls.
+    double correction_fade_in = 2.0;        // s (0: at once)
     double collective_down_rate = 0.1;      // rad/s
     double collective_down_travel = 0.15;   // rad  // use the spot inputs (false: the nominal constant-speed ship)
 
@@ -95,7 +98,10 @@ public:
 
 private:
     std::string resource_dir_;
+    // The control increments held after touchdown (the increments, not their servo-lead commands).
     double start_time_ = 0, time_ = 0, touchdown_collective_ = 0, touchdown_tail_ = 0;
+    double touchdown_longitudinal_ = 0, touchdown_lateral_ = 0;
+    double position_valid_since_ = -1;  // s, time of the first valid position of the current run of them; -1: none
     std::unique_ptr<ApproachProfile> profile_;
     std::unique_ptr<SycosController> controller_;
     void set_reference_outputs(double t);
