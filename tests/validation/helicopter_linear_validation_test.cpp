@@ -90,98 +90,160 @@ TEST(PumaModes, forward_flight_at_60_mps_is_stable_with_a_short_period_and_a_dut
 }
 
 namespace {
-// Runs the doublet comparison; `vars` selects the Padfield variables (0..7) that are checked.
-void doublet_comparison(const std::vector<int>& vars) {
-    // Thesis §6.4.4 condition: Puma at 40 m/s, one control at a time; here a 0.5 deg doublet of 1 s
-    // (+ for 0.5 s, - for 0.5 s). Nonlinear: the model integrated from the trim with its own fixed
-    // azimuth step (RK4); its free response from the trim (N_b/rev ripple) is subtracted.
-    // Linear: the unsteady-rotor model (all rotor states), integrated with RK4 at the same step.
-    // Stated tolerance: 10 % of each variable's peak response over 2 s, plus 2e-3 m/s or rad/s
-    // (the linearisation is at fixed psi1, the nonlinear rotor is periodic).
-    // Trim and linear model of the blade-passage mean (8 azimuths), the motion the nonlinear model
-    // follows on average.
-    vehicle::HelicopterModel m(vehicle::builtin_configuration("puma"));
-    analysis::FlightCondition f;
-    f.speed = 40;
-    analysis::TrimOptions to;
-    to.revolution_average_samples = 8;
-    const auto t = analysis::trim(m, f, to);
-    analysis::HelicopterLinearisationOptions lo;
-    lo.revolution_average_samples = 8;
-    const auto lin = analysis::linearise_helicopter(m, t, lo);
-    m.contact_mode = static_cast<int>(vehicle::ContactMode::none);
-    const double h = m.fixed_step();
-    const int steps = static_cast<int>(std::ceil(2.0 / h));
-    const double amp = 0.5 / kDeg;
-    for (int control = 0; control < 4; ++control) {
-        double* inputs[4] = {&m.collective, &m.longitudinal_cyclic, &m.lateral_cyclic, &m.tail_collective};
-        const double trim_u[4] = {t.collective, t.longitudinal_cyclic, t.lateral_cyclic, t.tail_collective};
-        auto doublet = [&](double time) { return time < 0.5 ? amp : time < 1.0 ? -amp : 0.0; };
-        auto run = [&](bool with_input) {
-            std::vector<Eigen::Matrix<double, 8, 1>> out;
-            std::vector<double> x = t.state;
-            ode::Rk4Integrator rk(x.size(), [&](double tt, std::span<const double> xx, std::span<double> dd) {
-                for (int k = 0; k < 4; ++k) *inputs[k] = trim_u[k];
-                if (with_input) *inputs[control] += doublet(tt);
-                m.derivatives(tt, xx, dd);
-            }, h);
+// Doublet responses of the Puma at 40 m/s (thesis §6.4.4 condition, one control at a time): a
+// doublet of amplitude `amp` and 1 s (+amp for 0.5 s, -amp for 0.5 s). Nonlinear: the model
+// integrated from the trim with its own fixed azimuth step (RK4). Linear: the unsteady-rotor model
+// (all rotor states), integrated with RK4 at the same step. Trim and linear model of the
+// blade-passage mean (8 azimuths), the motion the nonlinear model follows on average.
+class PumaDoublets {
+public:
+    using Response = std::vector<Eigen::Matrix<double, 8, 1>>;  // Padfield u w q theta v p phi r
+    PumaDoublets() {
+        analysis::FlightCondition f;
+        f.speed = 40;
+        analysis::TrimOptions to;
+        to.revolution_average_samples = 8;
+        t_ = analysis::trim(m_, f, to);
+        analysis::HelicopterLinearisationOptions lo;
+        lo.revolution_average_samples = 8;
+        lin_ = analysis::linearise_helicopter(m_, t_, lo);
+        m_.contact_mode = static_cast<int>(vehicle::ContactMode::none);
+        h_ = m_.fixed_step();
+        steps_ = static_cast<int>(std::ceil(2.0 / h_));
+    }
+    // The nonlinear response over 2 s (amp = 0: the free response from the trim, its N_b/rev ripple).
+    Response nonlinear(int control, double amp) {
+        double* inputs[4] = {&m_.collective, &m_.longitudinal_cyclic, &m_.lateral_cyclic, &m_.tail_collective};
+        const double trim_u[4] = {t_.collective, t_.longitudinal_cyclic, t_.lateral_cyclic, t_.tail_collective};
+        Response out;
+        std::vector<double> x = t_.state;
+        ode::Rk4Integrator rk(x.size(), [&](double tt, std::span<const double> xx, std::span<double> dd) {
+            for (int k = 0; k < 4; ++k) *inputs[k] = trim_u[k];
+            *inputs[control] += doublet(tt, amp);
+            m_.derivatives(tt, xx, dd);
+        }, h_);
+        out.push_back(padfield_state(x));
+        for (int i = 0; i < steps_; ++i) {
+            rk.integrate(i * h_, (i + 1) * h_, x);
+            m_.end_of_step(i * h_, (i + 1) * h_, x);
             out.push_back(padfield_state(x));
-            for (int i = 0; i < steps; ++i) {
-                rk.integrate(i * h, (i + 1) * h, x);
-                m.end_of_step(i * h, (i + 1) * h, x);
-                out.push_back(padfield_state(x));
-            }
-            return out;
-        };
-        const auto forced = run(true), free = run(false);
-        // Linear response.
-        const Eigen::MatrixXd& A = lin.unsteady.A;
-        const Eigen::MatrixXd& B = lin.unsteady.B;
+        }
+        return out;
+    }
+    // The linear response (perturbation from the trim) over 2 s, at the same instants.
+    Response linear(int control, double amp) const {
+        const Eigen::MatrixXd& A = lin_.unsteady.A;
+        const Eigen::MatrixXd& B = lin_.unsteady.B;
         Eigen::VectorXd dx = Eigen::VectorXd::Zero(A.rows());
         auto rhs = [&](double tt, const Eigen::VectorXd& y) {
             Eigen::VectorXd du = Eigen::VectorXd::Zero(4);
-            du(control) = doublet(tt);
+            du(control) = doublet(tt, amp);
             return Eigen::VectorXd(A * y + B * du);
         };
-        std::vector<Eigen::Matrix<double, 8, 1>> linear{Eigen::Matrix<double, 8, 1>::Zero()};
-        const int map[8] = {0, 1, 2, 3, 4, 5, 6, 7};  // Padfield order shared (psi is index 8)
-        for (int i = 0; i < steps; ++i) {
-            const double tt = i * h;
-            const Eigen::VectorXd k1 = rhs(tt, dx), k2 = rhs(tt + h / 2, dx + h / 2 * k1),
-                                  k3 = rhs(tt + h / 2, dx + h / 2 * k2), k4 = rhs(tt + h, dx + h * k3);
-            dx += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
-            Eigen::Matrix<double, 8, 1> y;
-            for (int k = 0; k < 8; ++k) y(k) = dx(map[k]);
-            linear.push_back(y);
+        Response out{Eigen::Matrix<double, 8, 1>::Zero()};
+        for (int i = 0; i < steps_; ++i) {
+            const double tt = i * h_;
+            const Eigen::VectorXd k1 = rhs(tt, dx), k2 = rhs(tt + h_ / 2, dx + h_ / 2 * k1),
+                                  k3 = rhs(tt + h_ / 2, dx + h_ / 2 * k2), k4 = rhs(tt + h_, dx + h_ * k3);
+            dx += h_ / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+            out.push_back(dx.head<8>());  // Padfield order shared (psi is index 8)
         }
-        const char* names[8] = {"u", "w", "q", "theta", "v", "p", "phi", "r"};
-        for (int k : vars) {
-            double peak = 0, err = 0;
-            for (std::size_t i = 0; i < forced.size(); ++i) {
-                const double nl = forced[i](k) - free[i](k);
-                peak = std::max(peak, std::abs(nl));
-                err = std::max(err, std::abs(nl - linear[i](k)));
-            }
-            EXPECT_LT(err, 0.1 * peak + 2e-3) << "control " << control << ", " << names[k] << ": peak " << peak
-                                              << ", max linear-nonlinear difference " << err;
-        }
+        return out;
     }
+
+private:
+    static double doublet(double time, double amp) { return time < 0.5 ? amp : time < 1.0 ? -amp : 0.0; }
+    vehicle::HelicopterModel m_{vehicle::builtin_configuration("puma")};
+    analysis::TrimResult t_;
+    analysis::HelicopterLinearisation lin_;
+    double h_ = 0;
+    int steps_ = 0;
+};
+
+const char* const kPadfieldNames[8] = {"u", "w", "q", "theta", "v", "p", "phi", "r"};
+
+// Peak of `nl` (a perturbation response) and the largest |nl - lin| of variable k over 2 s.
+struct Agreement {
+    double peak = 0, difference = 0;
+    // Stated tolerance: 10 % of the variable's peak response over 2 s, plus 2e-3 m/s or rad/s or rad
+    // (the linearisation is of the blade-passage mean, the nonlinear rotor is periodic).
+    double tolerance() const { return 0.1 * peak + 2e-3; }
+};
+Agreement agreement(const PumaDoublets::Response& nl, const PumaDoublets::Response& lin, int k) {
+    Agreement a;
+    for (std::size_t i = 0; i < nl.size(); ++i) {
+        a.peak = std::max(a.peak, std::abs(nl[i](k)));
+        a.difference = std::max(a.difference, std::abs(nl[i](k) - lin[i](k)));
+    }
+    return a;
+}
+// forced - free, and the odd part (forced(+a) - forced(-a)) / 2, of two nonlinear responses.
+PumaDoublets::Response minus(const PumaDoublets::Response& a, const PumaDoublets::Response& b, double scale = 1.0) {
+    PumaDoublets::Response d(a.size());
+    for (std::size_t i = 0; i < a.size(); ++i) d[i] = scale * (a[i] - b[i]);
+    return d;
 }
 }  // namespace
 
+// The amplitude. The linear-nonlinear difference is quadratic in the doublet amplitude, measured
+// (max |difference| in u over 2 s, against the peak u response; same rig):
+//              0.125 deg         0.25 deg          0.5 deg           1 deg
+//   collective 0.00064 / 0.0120  0.00266 / 0.0254  0.0108 / 0.0562   0.0442 / 0.135   (5, 10, 19, 33 %)
+//   tail coll. 0.00026 / 0.0005  0.00103 / 0.0009  0.0041 / 0.0037   0.0163 / 0.0155
+// i.e. x4 per doubling of the amplitude (relative error growing linearly with it): at 0.5 deg the
+// collective and tail-collective u responses failed the tolerance, from their second-order part.
+// It is the even part of the response (identical for +amp and -amp doublets): for the collective,
+// at 2 s, -0.0082 m/s from the pitch attitude's even part (-g theta; 0.0008 rad, from the pitching
+// moment's quadratic part) and -0.0025 m/s from the main rotor's X force; for the tail collective
+// the kinematic r v term (yaw rate times sideslip velocity, both odd, their product even) -0.0031
+// m/s. The odd part of the nonlinear response agrees with the linear model to 0.1-0.5 % of peak for
+// every control and variable (test below), and the linear derivatives vary by < 1 % (X_theta0,
+// M_theta0) to ~3 % (X_w, X_q) over one blade passage of psi1: not a model or time-periodicity error.
+// So the comparison is at 0.25 deg, where the linear model is valid for all eight variables
+// (collective u: 0.59 of the tolerance, 10.5 % of its peak; all others <= 0.26 of it).
 TEST(PumaLinearisation, linear_and_nonlinear_responses_to_a_small_doublet_agree_over_2_s) {
-    doublet_comparison({1, 2, 3, 4, 5, 6, 7});  // w q theta v p phi r
+    PumaDoublets rig;
+    const double amp = 0.25 / kDeg;
+    const auto free = rig.nonlinear(0, 0.0);
+    for (int control = 0; control < 4; ++control) {
+        const auto nl = minus(rig.nonlinear(control, amp), free);
+        const auto lin = rig.linear(control, amp);
+        for (int k = 0; k < 8; ++k) {
+            const auto a = agreement(nl, lin, k);
+            EXPECT_LT(a.difference, a.tolerance()) << "control " << control << ", " << kPadfieldNames[k] << ": peak "
+                                                   << a.peak << ", max linear-nonlinear difference " << a.difference;
+        }
+    }
 }
 
-// KNOWN DISCREPANCY (reported, not hidden; disabled so the suite shows it): the forward-velocity
-// response u of the linear model differs from the nonlinear one beyond the stated tolerance for
-// the collective (max difference 0.0108 m/s against a peak of 0.056 m/s, 19 %) and the tail
-// collective (0.0041 against 0.0037 m/s) doublets; the cyclic doublets agree. Independent of the
-// perturbation sizes (checked with 4x-5x smaller steps); with the fixed-psi1 trim/linearisation
-// instead of the blade-passage mean the same. Suspected: periodic-coefficient (N_b/rev) effects on
-// the rotor's H-force that a time-invariant model cannot carry. Enable to reproduce.
-TEST(PumaLinearisation, DISABLED_forward_velocity_response_to_collective_and_tail_doublets) {
-    doublet_comparison({0});
+TEST(PumaLinearisation, at_0_5_deg_the_difference_is_the_quadratic_part_and_the_odd_part_agrees) {
+    // The evidence above as a check: at 0.5 deg the odd part (forced(+a) - forced(-a)) / 2 of the
+    // nonlinear response, which holds no even-order (quadratic) term, agrees with the linear model
+    // within the stated tolerance for every control and variable (measured: <= 0.16 of it), and the
+    // u difference of the plain response grows x4 from 0.25 to 0.5 deg for the collective (measured
+    // 4.08) and the tail collective (3.97).
+    PumaDoublets rig;
+    const double amp = 0.5 / kDeg;
+    const auto free = rig.nonlinear(0, 0.0);
+    for (int control = 0; control < 4; ++control) {
+        const auto plus = rig.nonlinear(control, amp);
+        const auto odd = minus(plus, rig.nonlinear(control, -amp), 0.5);
+        const auto lin = rig.linear(control, amp);
+        for (int k = 0; k < 8; ++k) {
+            const auto a = agreement(odd, lin, k);
+            EXPECT_LT(a.difference, a.tolerance()) << "control " << control << ", odd part of " << kPadfieldNames[k]
+                                                   << ": peak " << a.peak << ", max difference " << a.difference;
+        }
+        if (control == 0 || control == 3) {
+            const double at_half = agreement(minus(plus, free), lin, 0).difference;
+            const double at_quarter =
+                agreement(minus(rig.nonlinear(control, amp / 2), free), rig.linear(control, amp / 2), 0).difference;
+            const double ratio = at_half / at_quarter;
+            EXPECT_GT(ratio, 3.5) << "control " << control;
+            EXPECT_LT(ratio, 4.5) << "control " << control;
+            RecordProperty("u_difference_ratio_0.5_to_0.25_deg_control_" + std::to_string(control), std::to_string(ratio));
+        }
+    }
 }
 
 TEST(PumaTrimmedStart, five_seconds_with_the_trimmed_controls_held_stay_within_0_2_of_trim) {
