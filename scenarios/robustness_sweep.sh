@@ -8,12 +8,31 @@
 #   scenarios/robustness_sweep.sh MASTER SHIP_LANDING.ssp PUMA.fmu OUT_DIR [sea_state]
 #
 # PILOT_SETS="pilot.x=v ..." adds --set options to every scenario run (pilot variations).
+# Each line also gives the prediction of the linear pilot-vehicle loop analysis (`rotorsim
+# pilot-loop`, src/pilot/closed_loop.hpp: the pilot settings of ship_landing_pilot.ssv and
+# PILOT_SETS, the configuration's own trim and unsteady-rotor linearisation at 5-40 m/s, 15 rad/s
+# servos): "stable", or the speeds where the loop is unstable. ROTORSIM names the rotorsim tool
+# (default: next to MASTER).
 # Prints one line per configuration and a summary naming the ones that do not land; exit status 0
 # when at least 9 of the 12 land (the issue's requirement), 1 otherwise.
 set -uo pipefail
 master=$1 ssp=$2 puma=$3 out=$4 sea_state=${5:-0}
 here=$(cd "$(dirname "$0")" && pwd)
+rotorsim=${ROTORSIM:-$(dirname "$master")/rotorsim}
 mkdir -p "$out"
+# The pilot's settings for the loop analysis: the scenario's pilot parameters that pilot-loop knows,
+# then PILOT_SETS (booleans as 0/1).
+known="crossover_gain time_delay controller_step pitch_pd_on pitch_rate_gain pitch_attitude_gain roll_pd_on
+  roll_rate_gain roll_attitude_gain heading_pid_on yaw_rate_gain heading_gain heading_integral_gain
+  position_correction_on position_gain correction_speed servo_time_constant sas_roll_rate_gain sas_pitch_rate_gain"
+pilot_args=()
+while read -r name value; do
+  for k in $known; do [ "$k" = "$name" ] && pilot_args+=(--pilot "$name=$value"); done
+done < <(grep -o 'name="[a-z_0-9]*"><ssv:[A-Za-z]* value="[^"]*"' "$here/ship_landing_pilot.ssv" |
+         sed -E 's/name="([a-z_0-9]+)"><ssv:[A-Za-z]+ value="([^"]*)"/\1 \2/; s/ true$/ 1/; s/ false$/ 0/')
+for s in ${PILOT_SETS:-}; do
+  case "$s" in pilot.*) n=${s#pilot.}; pilot_args+=(--pilot "$(echo "$n" | sed 's/=true$/=1/; s/=false$/=0/')");; esac
+done
 # Puma defaults (src/vehicle/data/puma.toml, Padfield App. 4B): m 5805 kg, Ixx 9638, Iyy 33240,
 # Izz 25889, Ixz 2226 kg m^2. The thesis gives cg positions relative to the rotor hub (RH); our hub is
 # 0.0375 m behind the nominal cg (puma.toml [main_rotor] hub), so "x m in front of RH" is
@@ -34,12 +53,20 @@ configs=(
   "11|y_cg 0.6 m left of CL|cg_y=-0.6"
 )
 landed=0 failed=()
-printf "%-3s %-28s %-11s %8s %8s %8s %9s  %s\n" cfg change result t_td[s] err[m] sink[m/s] psi[deg] note
+printf "%-3s %-28s %-11s %8s %8s %8s %9s  %-22s %s\n" cfg change result t_td[s] err[m] sink[m/s] psi[deg] "loop analysis" note
 for c in "${configs[@]}"; do
   IFS='|' read -r n what sets <<< "$c"
   puma_sets=() heli_sets=()
   for s in ${PILOT_SETS:-}; do heli_sets+=(--set "$s"); done
   for s in $sets; do puma_sets+=(--set "$s"); heli_sets+=(--set "heli.$s"); done
+  # The linear loop analysis of this configuration.
+  loop_sets=()
+  for x in $sets; do loop_sets+=(--set "$(echo "$x" | sed 's/^Ixx=/ixx=/; s/^Iyy=/iyy=/; s/^Izz=/izz=/; s/^Ixz=/ixz=/')"); done
+  if loop_csv=$("$rotorsim" pilot-loop puma --speed 5:40:5 --format csv "${loop_sets[@]}" "${pilot_args[@]}" 2> "$out/loop_$n.log"); then
+    prediction="stable"
+  else
+    prediction=$(echo "$loop_csv" | awk -F, 'NR > 1 && $7 == "false" { s = s (s ? "," : "") $1 } END { print s ? "unstable " s : "analysis failed" }')
+  fi
   # The trim of this configuration, from Puma.fmu itself.
   if ! "$master" run "$puma" --stop 0.01 --step 0.01 --no-progress --set start_trimmed=true --set trim_speed=40 \
        --set initial_altitude=120 "${puma_sets[@]}" --output "$out/trim_$n.csv" 2> "$out/trim_$n.log"; then
@@ -64,9 +91,12 @@ for c in "${configs[@]}"; do
   else
     ttd=- err=- sink=- psi=-
   fi
+  # A touchdown within the limits followed by a failure on the deck (tipping over) is not a landing.
+  [ "$verdict" = "LANDED" ] && [ $status -ne 0 ] && note="touched down within the limits, then $note"
+  [ "$verdict" != "LANDED" ] && [ $status -eq 0 ] && note="touchdown outside the limits"
   if [ "$verdict" = "LANDED" ] && [ $status -eq 0 ]; then landed=$((landed + 1)); else
     verdict="NOT LANDED"; failed+=("$n ($what)${note:+: $note}"); fi
-  printf "%-3s %-28s %-11s %8s %8s %8s %9s  %s\n" "$n" "$what" "$verdict" "$ttd" "$err" "$sink" "$psi" "$note"
+  printf "%-3s %-28s %-11s %8s %8s %8s %9s  %-22s %s\n" "$n" "$what" "$verdict" "$ttd" "$err" "$sink" "$psi" "$prediction" "$note"
 done
 echo "landed: $landed of ${#configs[@]} (sea state $sea_state)"
 if [ ${#failed[@]} -gt 0 ]; then

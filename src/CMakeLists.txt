@@ -21,8 +21,8 @@ add_custom_command(OUTPUT ${ROTORSIM_BUILTIN_DATA_CPP}
   VERBATIM)
 target_sources(rotorsim PRIVATE ${ROTORSIM_BUILTIN_DATA_CPP})
 
-# The rotorsim command-line tool (trim, linearise, modes): src/cli, not part of the library.
-add_executable(rotorsim_cli ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/output.cpp
-               ${CMAKE_CURRENT_SOURCE_DIR}/cli/plots.cpp)
+# The rotorsim command-line tool (trim, linearise, modes, pilot-model, pilot-loop): src/cli, not part of the library.
+file(GLOB ROTORSIM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(rotorsim_cli ${ROTORSIM_CLI_SOURCES})
 target_link_libraries(rotorsim_cli PRIVATE rotorsim CLI11::CLI11 fmt::fmt)
 set_target_properties(rotorsim_cli PROPERTIES OUTPUT_NAME rotorsim RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

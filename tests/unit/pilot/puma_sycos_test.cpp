@@ -11,7 +11,7 @@
 
 #include "analysis/helicopter_linearise.hpp"
 #include "pilot/sycos.hpp"
-#include "puma_linear_model.hpp"
+#include "pilot/pilot_linear_model.hpp"
 
 using namespace rotorsim::pilot;
 
@@ -91,7 +91,9 @@ CheckResult inverse_check(const LinearModelData& m, SycosGains g) {
 }  // namespace
 
 TEST(PumaLinearModel, shipped_20mps_file_is_regenerated_identically) {
-    const auto fresh = test::linearise_vehicle("puma", 20.0);
+    rotorsim::vehicle::HelicopterModel puma(rotorsim::vehicle::builtin_configuration("puma"));
+    puma.initialize(0);
+    const auto fresh = pilot_linear_model(puma, "puma", 20.0);
     if (const char* out = std::getenv("ROTORSIM_WRITE_LINEAR_MODEL")) {
         std::ofstream(out) << format_linear_model(fresh);
     }
@@ -181,19 +183,3 @@ TEST(PumaInverseCheck, augmented_pilot_keeps_the_error_within_1_percent) {
 // library behind `rotorsim linearise puma --speed 20`): same trim, same steps, rotor states
 // eliminated quasi-statically, so the shipped model must agree with it.
 
-TEST(PumaLinearModel, shipped_file_agrees_with_the_analysis_tool) {
-    rotorsim::vehicle::HelicopterModel m(rotorsim::vehicle::builtin_configuration("puma"));
-    m.initialize(0);
-    rotorsim::analysis::FlightCondition fc;
-    fc.speed = 20.0;
-    const auto t = rotorsim::analysis::trim(m, fc);
-    const auto lin = rotorsim::analysis::linearise_helicopter(m, t);
-    const auto shipped = read_linear_model(shipped_file());
-    ASSERT_EQ(lin.steady.A.rows(), 9);
-    ASSERT_EQ(lin.steady.B.cols(), 4);
-    const double da = (lin.steady.A - shipped.A).cwiseAbs().maxCoeff() / shipped.A.cwiseAbs().maxCoeff();
-    const double db = (lin.steady.B - shipped.B).cwiseAbs().maxCoeff() / shipped.B.cwiseAbs().maxCoeff();
-    std::cout << "shipped vs analysis::linearise_helicopter: max |dA|/max|A| " << da << ", max |dB|/max|B| " << db << "\n";
-    EXPECT_LT(da, 1e-8);
-    EXPECT_LT(db, 1e-8);
-}

@@ -1,0 +1,75 @@
+#include "cli/arguments.hpp"
+
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include <CLI/CLI.hpp>
+
+namespace rotorsim::cli {
+
+// "a" or "a:b:c" (inclusive of b within half a step).
+std::vector<double> parse_range(const std::string& s, const std::string& what) {
+    std::vector<double> parts;
+    std::size_t start = 0;
+    while (true) {
+        const auto colon = s.find(':', start);
+        const std::string tok = s.substr(start, colon == std::string::npos ? std::string::npos : colon - start);
+        try {
+            std::size_t used = 0;
+            parts.push_back(std::stod(tok, &used));
+            if (used != tok.size()) throw std::invalid_argument(tok);
+        } catch (const std::exception&) {
+            throw CLI::ValidationError(what, "'" + s + "' is not a number or a range start:stop:step");
+        }
+        if (colon == std::string::npos) break;
+        start = colon + 1;
+    }
+    if (parts.size() == 1) return parts;
+    if (parts.size() != 3 || parts[2] == 0.0 || (parts[1] - parts[0]) / parts[2] < 0)
+        throw CLI::ValidationError(what, "range '" + s + "' must be start:stop:step with a step towards stop");
+    std::vector<double> v;
+    const int n = static_cast<int>(std::floor((parts[1] - parts[0]) / parts[2] + 0.5 + 1e-9));
+    for (int i = 0; i <= n; ++i) v.push_back(parts[0] + i * parts[2]);
+    return v;
+}
+
+std::pair<std::string, double> parse_assignment(const std::string& assignment, const std::string& what) {
+    const auto eq = assignment.find('=');
+    if (eq == std::string::npos) throw CLI::ValidationError(what, "'" + assignment + "' is not name=value");
+    const std::string name = assignment.substr(0, eq), value = assignment.substr(eq + 1);
+    double v = 0;
+    try {
+        std::size_t used = 0;
+        v = std::stod(value, &used);
+        if (used != value.size()) throw std::invalid_argument(value);
+    } catch (const std::exception&) {
+        throw CLI::ValidationError(what, "value of " + name + " ('" + value + "') is not a number");
+    }
+    return {name, v};
+}
+
+void set_parameter(vehicle::HelicopterModel& m, const std::string& assignment) {
+    const auto [name, v] = parse_assignment(assignment, "--set");
+    std::map<std::string, double*> reals{{"mass", &m.mass},           {"ixx", &m.ixx},
+                                         {"iyy", &m.iyy},             {"izz", &m.izz},
+                                         {"ixz", &m.ixz},             {"cg_x", &m.cg_x},
+                                         {"cg_y", &m.cg_y},           {"cg_z", &m.cg_z},
+                                         {"wind_north", &m.wind_north}, {"wind_east", &m.wind_east},
+                                         {"wind_down", &m.wind_down}};
+    std::map<std::string, int*> ints{{"inflow_model", &m.inflow_model}, {"segments", &m.segments},
+                                     {"azimuth_steps", &m.azimuth_steps}};
+    if (auto it = reals.find(name); it != reals.end()) {
+        *it->second = v;
+    } else if (auto jt = ints.find(name); jt != ints.end()) {
+        if (v != std::floor(v)) throw CLI::ValidationError("--set", name + " must be an integer");
+        *jt->second = static_cast<int>(v);
+    } else {
+        std::string known;
+        for (auto& [k, _] : reals) known += " " + k;
+        for (auto& [k, _] : ints) known += " " + k;
+        throw CLI::ValidationError("--set", "unknown parameter '" + name + "'; known:" + known);
+    }
+}
+
+}  // namespace rotorsim::cli

@@ -1,0 +1,31 @@
+#include "pilot/pilot_linear_model.hpp"
+
+#include <sstream>
+#include <stdexcept>
+
+#include "analysis/helicopter_linearise.hpp"
+#include "analysis/helicopter_trim.hpp"
+
+namespace rotorsim::pilot {
+
+LinearModelData pilot_linear_model(vehicle::HelicopterModel& m, const std::string& vehicle, double speed) {
+    analysis::FlightCondition fc;
+    fc.speed = speed;
+    const auto t = analysis::trim(m, fc);
+    if (!t.converged) throw std::runtime_error("pilot linear model: " + t.message);
+    const auto lin = analysis::linearise_helicopter(m, t);
+    LinearModelData out;
+    out.vehicle = vehicle;
+    out.speed = speed;
+    out.A = lin.steady.A;
+    out.B = lin.steady.B;
+    out.trim_state = lin.steady.x0.head<9>();
+    out.trim_controls = lin.steady.u0;
+    std::ostringstream src;
+    src << "rotorsim pilot-model (pilot::pilot_linear_model): analysis::trim level flight at " << speed
+        << " m/s, sea level, psi1 = 0, central differences (spec 10.2 steps), rotor states quasi-static";
+    out.source = src.str();
+    return out;
+}
+
+}  // namespace rotorsim::pilot
