@@ -181,7 +181,7 @@ TEST(PilotLoop, growth_rate_and_frequency_of_a_time_simulation_match_the_dominan
 
 TEST(PilotLoop, scenario_pilot_settings_damp_the_roll_pair_over_the_approach_speeds) {
     // The pilot of scenarios/ship_landing_pilot.ssv (servo lead for 15 rad/s servos, roll PD
-    // K_p = 0.03, K_phi = 0.005) flying the nominal Puma from 40 down to 5 m/s: the loop is stable
+    // K_p = 0.03, K_phi = 0.005, pitch-rate damper 0.1) flying the nominal Puma from 40 down to 5 m/s: the loop is stable
     // and its roll pair (the inverse's roll zero dynamics, 4-5 rad/s) has a real part below
     // -0.4 1/s (measured -0.53 at 40 m/s, the least). Without the lead and the roll PD (the
     // thesis's pilot behind the same servos and the rotor's flap lag) that pair at 40 m/s is within
@@ -194,6 +194,8 @@ TEST(PilotLoop, scenario_pilot_settings_damp_the_roll_pair_over_the_approach_spe
     scenario.roll_pd = true;
     scenario.roll_rate_gain = 0.03;
     scenario.roll_attitude_gain = 0.005;
+    LoopOptions scenario_loop;
+    scenario_loop.sas_pitch_rate_gain = 0.1;
     analysis::TrimOptions to;
     to.revolution_average_samples = 8;
     analysis::HelicopterLinearisationOptions lo;
@@ -211,12 +213,15 @@ TEST(PilotLoop, scenario_pilot_settings_damp_the_roll_pair_over_the_approach_spe
         const auto lin = analysis::linearise_helicopter(nominal, t, lo);
         PlantModel plant;
         plant.A = lin.unsteady.A, plant.B = lin.unsteady.B, plant.trim_state = lin.unsteady.x0.head<9>();
-        const auto with = analyse_loop(SycosController(pilot_model, scenario, Eigen::Vector3d(v, 0, 0)), plant);
+        const auto with =
+            analyse_loop(SycosController(pilot_model, scenario, Eigen::Vector3d(v, 0, 0)), plant, scenario_loop);
         const auto without = analyse_loop(SycosController(pilot_model, thesis, Eigen::Vector3d(v, 0, 0)), plant);
         std::cout << v << " m/s: roll pair real part " << roll_pair(with) << " 1/s (thesis pilot " << roll_pair(without)
                   << "); dominant pole " << with.dominant() << "\n";
         EXPECT_TRUE(with.stable()) << v << " m/s: dominant " << with.dominant();
         EXPECT_LT(roll_pair(with), -0.4) << v << " m/s";
-        if (v == 40.0) EXPECT_GT(roll_pair(without), -0.1) << "thesis pilot at 40 m/s";
+        if (v == 40.0) {
+            EXPECT_GT(roll_pair(without), -0.1) << "thesis pilot at 40 m/s";
+        }
     }
 }
