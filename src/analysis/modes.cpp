@@ -5,6 +5,8 @@
 #include <limits>
 #include <map>
 
+#include "math/linear_algebra.hpp"
+
 namespace rotorsim::analysis {
 namespace {
 
@@ -23,8 +25,7 @@ Group group_of(const std::string& n) {
 }  // namespace
 
 Eigen::VectorXcd eigenvalues(const Eigen::MatrixXd& a) {
-    Eigen::EigenSolver<Eigen::MatrixXd> es(a, false);
-    Eigen::VectorXcd ev = es.eigenvalues();
+    Eigen::VectorXcd ev = math::eigenvalues(a);
     std::vector<std::complex<double>> v(ev.data(), ev.data() + ev.size());
     std::sort(v.begin(), v.end(), [](auto x, auto y) {
         return x.real() != y.real() ? x.real() < y.real() : x.imag() < y.imag();
@@ -34,9 +35,9 @@ Eigen::VectorXcd eigenvalues(const Eigen::MatrixXd& a) {
 }
 
 std::vector<Mode> modal_analysis(const Eigen::MatrixXd& a, const std::vector<std::string>& names) {
-    Eigen::EigenSolver<Eigen::MatrixXd> es(a, true);
-    const Eigen::VectorXcd ev = es.eigenvalues();
-    const Eigen::MatrixXcd vec = es.eigenvectors();
+    const auto decomposition = math::eigen_decomposition(a);
+    const Eigen::VectorXcd& ev = decomposition.values;
+    const Eigen::MatrixXcd& vec = decomposition.vectors;
     const Eigen::Index n = a.rows();
     const bool named = static_cast<Eigen::Index>(names.size()) == n &&
                        std::count(names.begin(), names.end(), "u") == 1 &&

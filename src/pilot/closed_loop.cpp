@@ -5,8 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include <unsupported/Eigen/MatrixFunctions>
-
+#include "math/linear_algebra.hpp"
 #include "math/rotation.hpp"
 
 namespace rotorsim::pilot {
@@ -54,12 +53,9 @@ DiscretePlant discretise(const PlantModel& p, const Eigen::Matrix<double, 3, 9>&
         G.topRows(d.n_plant) = p.B;
     }
     F.block(d.n_plant + d.n_servo, 0, 3, 9) = Cv;
-    Eigen::MatrixXd aug = Eigen::MatrixXd::Zero(n + 4, n + 4);
-    aug.topLeftCorner(n, n) = F * h;
-    aug.topRightCorner(n, 4) = G * h;
-    const Eigen::MatrixXd e = aug.exp();
-    d.Ad = e.topLeftCorner(n, n);
-    d.Bd = e.topRightCorner(n, 4);
+    auto zoh = math::zero_order_hold(F, G, h);
+    d.Ad = std::move(zoh.Phi);
+    d.Bd = std::move(zoh.Gamma);
     return d;
 }
 
@@ -128,11 +124,11 @@ LoopAnalysis analyse_loop(const SycosController& pilot, const PlantModel& plant,
         a(j) = eps, b(j) = -eps;
         M.col(j) = (step(a) - step(b)) / (2 * eps);
     }
-    Eigen::EigenSolver<Eigen::MatrixXd> es(M, false);
+    const Eigen::VectorXcd z = math::eigenvalues(M);
     LoopAnalysis r;
     r.transition = M;
     for (Eigen::Index i = 0; i < n; ++i) {
-        const std::complex<double> zi = es.eigenvalues()(i);
+        const std::complex<double> zi = z(i);
         r.poles.push_back(std::abs(zi) > 1e-14 ? std::log(zi) / h
                                                 : std::complex<double>(-std::numeric_limits<double>::infinity(), 0));
     }

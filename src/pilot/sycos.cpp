@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <unsupported/Eigen/MatrixFunctions>
+#include "math/linear_algebra.hpp"
 
 namespace rotorsim::pilot {
 
@@ -135,16 +135,15 @@ ConstrainedInverse::ConstrainedInverse(const LinearModelData& m) : m_(m) {
     Cbar_.row(3) = CA2.row(3);
     Dbar_.topRows<3>() = CB.topRows<3>();
     Dbar_.row(3) = CAB.row(3);
-    Eigen::JacobiSVD<Eigen::Matrix4d> svd(Dbar_);
-    const auto s = svd.singularValues();
+    const Eigen::VectorXd s = math::singular_values(Dbar_);
     dbar_condition_ = s(3) > 0 ? s(0) / s(3) : INFINITY;
     if (!(s(3) > 1e-12 * std::max(s(0), 1e-300)))
         throw std::runtime_error("SYCOS: Dbar is singular (the linear model cannot be inverted; cond = " +
                                  std::to_string(dbar_condition_) + ")");
     Dbar_inv_ = Dbar_.inverse();
     Ac_ = m.A - m.B * Dbar_inv_ * Cbar_;
-    Eigen::EigenSolver<Eigen::Matrix<double, 9, 9>> es(Ac_);
-    for (int i = 0; i < 9; ++i) eig_.push_back(es.eigenvalues()(i));
+    const Eigen::VectorXcd ev = math::eigenvalues(Ac_);
+    eig_.assign(ev.data(), ev.data() + ev.size());
     std::sort(eig_.begin(), eig_.end(), [](auto a, auto b) {
         if (std::abs(a) != std::abs(b)) return std::abs(a) < std::abs(b);
         return a.imag() < b.imag();
@@ -167,9 +166,8 @@ ConstrainedInverse::LinearTrim ConstrainedInverse::linear_trim(const Eigen::Vect
     J.block<9, 4>(0, 8) = m_.B;
     J.block<3, 8>(9, 0) = C_.block<3, 8>(0, 0);
     rhs.tail<3>() = dv;
-    Eigen::FullPivLU<Eigen::Matrix<double, 12, 12>> lu(J);
-    if (lu.rank() < 12) throw std::runtime_error("SYCOS: the linear-model trim is singular");
-    const Eigen::Matrix<double, 12, 1> z = lu.solve(rhs);
+    const Eigen::VectorXd z = math::solve_if_regular(J, rhs);
+    if (z.size() != 12) throw std::runtime_error("SYCOS: the linear-model trim is singular");
     LinearTrim t;
     t.x.setZero();
     t.x.head<8>() = z.head<8>();
@@ -275,18 +273,14 @@ SycosController::SycosController(const LinearModelData& model, const SycosGains&
     }
     Acl_ = m.A - m.B * (inv_.Dbar().inverse() * inv_.Cbar() - K_);
     Bcl_ = m.B;
-    Eigen::MatrixXd aug = Eigen::MatrixXd::Zero(13, 13);
-    aug.block<9, 9>(0, 0) = Acl_ * g_.step;
-    aug.block<9, 4>(0, 9) = Bcl_ * g_.step;
-    const Eigen::MatrixXd e = aug.exp();
-    Phi_ = e.block<9, 9>(0, 0);
-    Gamma_ = e.block<9, 4>(0, 9);
+    const auto zoh = math::zero_order_hold(Acl_, Bcl_, g_.step);
+    Phi_ = zoh.Phi;
+    Gamma_ = zoh.Gamma;
 }
 
 std::vector<std::complex<double>> SycosController::internal_eigenvalues() const {
-    Eigen::EigenSolver<Eigen::Matrix<double, 9, 9>> es(Acl_);
-    std::vector<std::complex<double>> v;
-    for (int i = 0; i < 9; ++i) v.push_back(es.eigenvalues()(i));
+    const Eigen::VectorXcd ev = math::eigenvalues(Acl_);
+    std::vector<std::complex<double>> v(ev.data(), ev.data() + ev.size());
     std::sort(v.begin(), v.end(), [](auto a, auto b) { return std::abs(a) < std::abs(b); });
     return v;
 }

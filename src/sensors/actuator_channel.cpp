@@ -6,8 +6,8 @@
 #include <string>
 
 #include <Eigen/Dense>
-#include <unsupported/Eigen/MatrixFunctions>
 
+#include "math/linear_algebra.hpp"
 #include "model/model.hpp"
 
 namespace rotorsim::sensors {
@@ -124,7 +124,7 @@ void ActuatorChannel::advance_second_order(double command, double h) {
     const double dt = h / n;
     Eigen::Matrix2d a;
     a << 0.0, 1.0, -wn * wn, -2.0 * z * wn;
-    const Eigen::Matrix2d phi = (a * dt).exp();
+    const Eigen::Matrix2d phi = math::matrix_exponential(a * dt);
     const double decay = std::exp(-2.0 * z * wn * dt);
     for (int k = 0; k < n; ++k) {
         const double e = command - y_;

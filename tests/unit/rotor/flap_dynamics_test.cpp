@@ -4,7 +4,7 @@
 
 #include <cstdio>
 
-#include <Eigen/Eigenvalues>
+#include "math/linear_algebra.hpp"
 
 #include "rotor_test_support.hpp"
 
@@ -58,7 +58,7 @@ TEST(FlapDynamics, hover_flap_eigenvalues_have_real_part_minus_gamma_omega_over_
         auto x = hover(rig, c.mass);
         rig.freeze_inflow = true;
         const auto a = flap_jacobian(rig, x);
-        const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(a).eigenvalues();
+        const Eigen::VectorXcd ev = rotorsim::math::eigenvalues(a);
         const double pred = -rig.rotor.lock_number(1.225) * c.p.rotor_speed / 16.0;
         double best = 1e9;
         std::complex<double> regressing;
