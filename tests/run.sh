@@ -10,7 +10,10 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs" --timeout 600
 
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DROTORSIM_SANITIZE=ON -DROTORSIM_BUILD_BENCH=OFF
+# -O1 -g1 for the sanitizer build: line tables are enough for ASan/UBSan reports, and -O2 -g of the
+# Eigen-heavy files under the sanitizers costs minutes each (measured: 233 s against 74 s for one).
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DROTORSIM_SANITIZE=ON -DROTORSIM_BUILD_BENCH=OFF \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG"
 cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 1200
