@@ -12,6 +12,7 @@
 #include "analysis/helicopter_linearise.hpp"
 #include "analysis/helicopter_trim.hpp"
 #include "math/rotation.hpp"
+#include "analytic_linear_model.hpp"
 #include "pilot/closed_loop.hpp"
 #include "pilot/pilot_linear_model.hpp"
 
@@ -20,24 +21,7 @@ using namespace rotorsim::pilot;
 
 namespace {
 
-// The analytic 9-state system of sycos_test.cpp (decoupled first-order velocity channels, a yaw
-// channel, and (q, Theta), (p, Phi) oscillators that do not feed the outputs).
-LinearModelData analytic() {
-    LinearModelData m;
-    m.vehicle = "analytic";
-    auto& A = m.A;
-    auto& B = m.B;
-    A(0, 0) = -0.02, B(0, 1) = 9;
-    A(1, 1) = -0.8, B(1, 0) = -60;
-    A(4, 4) = -0.1, B(4, 2) = 8;
-    A(7, 7) = -0.5, B(7, 3) = 4;
-    A(8, 7) = 1;
-    A(2, 2) = -0.4, A(2, 3) = -5, B(2, 1) = 3, B(2, 0) = 0.7;
-    A(3, 2) = 1;
-    A(5, 5) = -1.0, A(5, 6) = -16, B(5, 2) = 5, B(5, 3) = -0.3;
-    A(6, 5) = 1;
-    return m;
-}
+LinearModelData analytic() { return test::analytic_linear_model(); }
 
 }  // namespace
 
