@@ -4,8 +4,6 @@
 #include <map>
 #include <stdexcept>
 
-#include <CLI/CLI.hpp>
-
 namespace rotorsim::cli {
 
 // "a" or "a:b:c" (inclusive of b within half a step).
@@ -20,14 +18,14 @@ std::vector<double> parse_range(const std::string& s, const std::string& what) {
             parts.push_back(std::stod(tok, &used));
             if (used != tok.size()) throw std::invalid_argument(tok);
         } catch (const std::exception&) {
-            throw CLI::ValidationError(what, "'" + s + "' is not a number or a range start:stop:step");
+            throw UsageError(what, "'" + s + "' is not a number or a range start:stop:step");
         }
         if (colon == std::string::npos) break;
         start = colon + 1;
     }
     if (parts.size() == 1) return parts;
     if (parts.size() != 3 || parts[2] == 0.0 || (parts[1] - parts[0]) / parts[2] < 0)
-        throw CLI::ValidationError(what, "range '" + s + "' must be start:stop:step with a step towards stop");
+        throw UsageError(what, "range '" + s + "' must be start:stop:step with a step towards stop");
     std::vector<double> v;
     const int n = static_cast<int>(std::floor((parts[1] - parts[0]) / parts[2] + 0.5 + 1e-9));
     for (int i = 0; i <= n; ++i) v.push_back(parts[0] + i * parts[2]);
@@ -36,7 +34,7 @@ std::vector<double> parse_range(const std::string& s, const std::string& what) {
 
 std::pair<std::string, double> parse_assignment(const std::string& assignment, const std::string& what) {
     const auto eq = assignment.find('=');
-    if (eq == std::string::npos) throw CLI::ValidationError(what, "'" + assignment + "' is not name=value");
+    if (eq == std::string::npos) throw UsageError(what, "'" + assignment + "' is not name=value");
     const std::string name = assignment.substr(0, eq), value = assignment.substr(eq + 1);
     double v = 0;
     try {
@@ -44,7 +42,7 @@ std::pair<std::string, double> parse_assignment(const std::string& assignment, c
         v = std::stod(value, &used);
         if (used != value.size()) throw std::invalid_argument(value);
     } catch (const std::exception&) {
-        throw CLI::ValidationError(what, "value of " + name + " ('" + value + "') is not a number");
+        throw UsageError(what, "value of " + name + " ('" + value + "') is not a number");
     }
     return {name, v};
 }
@@ -62,13 +60,13 @@ void set_parameter(vehicle::HelicopterModel& m, const std::string& assignment) {
     if (auto it = reals.find(name); it != reals.end()) {
         *it->second = v;
     } else if (auto jt = ints.find(name); jt != ints.end()) {
-        if (v != std::floor(v)) throw CLI::ValidationError("--set", name + " must be an integer");
+        if (v != std::floor(v)) throw UsageError("--set", name + " must be an integer");
         *jt->second = static_cast<int>(v);
     } else {
         std::string known;
         for (auto& [k, _] : reals) known += " " + k;
         for (auto& [k, _] : ints) known += " " + k;
-        throw CLI::ValidationError("--set", "unknown parameter '" + name + "'; known:" + known);
+        throw UsageError("--set", "unknown parameter '" + name + "'; known:" + known);
     }
 }
 

@@ -1,11 +1,19 @@
 #pragma once
 // Command-line argument helpers shared by the rotorsim subcommands.
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "vehicle/helicopter_model.hpp"
 
 namespace rotorsim::cli {
+
+// A bad option value: "<option>: <what is wrong>". (Not CLI11's ValidationError, so that these
+// helpers do not compile CLI11; main reports it like any error, exit status 1.)
+struct UsageError : std::invalid_argument {
+    UsageError(const std::string& option, const std::string& what) : std::invalid_argument(option + ": " + what) {}
+};
 
 // "a" or "a:b:c" (inclusive of b within half a step); `what` names the option in errors.
 std::vector<double> parse_range(const std::string& s, const std::string& what);
