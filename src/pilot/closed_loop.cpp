@@ -86,7 +86,6 @@ LoopAnalysis analyse_loop(const SycosController& pilot, const PlantModel& plant,
     const int np = static_cast<int>(z_pilot0.size());
     const int nt = 4 * o.transport_samples;
     const int n = nw + np + nt;
-    const double sq = inv.model().B(2, 1) >= 0 ? 1.0 : -1.0, sp = inv.model().B(5, 2) >= 0 ? 1.0 : -1.0;
 
     // One controller step of the whole loop from deviation z (about the operating point); the
     // pilot part runs the real controller code, so this analysis cannot drift from it.
@@ -102,8 +101,7 @@ LoopAnalysis analyse_loop(const SycosController& pilot, const PlantModel& plant,
         SycosController c = pilot;
         c.set_dynamic_state(z_pilot0 + z.segment(nw, np));
         Eigen::Vector4d du = c.step(y, ref);
-        du(1) -= sq * o.sas_pitch_rate_gain * x9(2);
-        du(2) -= sp * o.sas_roll_rate_gain * x9(5);
+        du += inv.rate_damping(x9(5), x9(2), o.sas_roll_rate_gain, o.sas_pitch_rate_gain);
         Eigen::VectorXd next(n);
         Eigen::Vector4d command = du;
         if (nt > 0) {

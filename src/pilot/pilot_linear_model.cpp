@@ -1,7 +1,6 @@
 #include "pilot/pilot_linear_model.hpp"
 
 #include <sstream>
-#include <stdexcept>
 
 #include "analysis/helicopter_linearise.hpp"
 #include "analysis/helicopter_trim.hpp"
@@ -11,8 +10,7 @@ namespace rotorsim::pilot {
 LinearModelData pilot_linear_model(vehicle::HelicopterModel& m, const std::string& vehicle, double speed) {
     analysis::FlightCondition fc;
     fc.speed = speed;
-    const auto t = analysis::trim(m, fc);
-    if (!t.converged) throw std::runtime_error("pilot linear model: " + t.message);
+    const auto t = analysis::trim(m, fc);  // throws analysis::TrimError naming the residual
     const auto lin = analysis::linearise_helicopter(m, t);
     LinearModelData out;
     out.vehicle = vehicle;

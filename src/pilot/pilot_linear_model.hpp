@@ -12,7 +12,7 @@
 namespace rotorsim::pilot {
 
 // `m` as configured (its parameters are the vehicle's); `vehicle` names it in the file. Throws
-// std::runtime_error (with the trim's message) when the trim fails.
+// analysis::TrimError (a std::runtime_error naming the failing residual) when the trim fails.
 LinearModelData pilot_linear_model(vehicle::HelicopterModel& m, const std::string& vehicle, double speed);
 
 }  // namespace rotorsim::pilot

@@ -37,6 +37,13 @@ LinearModelData parse_linear_model(const std::string& text, const std::string& n
             if (!(in >> out[i]) || !std::isfinite(out[i]))
                 fail(key + ": expected " + std::to_string(n) + " finite numbers, got " + std::to_string(i));
     };
+    // A matrix written row by row (Eigen stores column-major).
+    auto matrix = [&](const std::string& key, auto& M) {
+        std::vector<double> v(static_cast<std::size_t>(M.size()));
+        numbers(key, v.data(), static_cast<int>(v.size()));
+        for (Eigen::Index i = 0; i < M.rows(); ++i)
+            for (Eigen::Index j = 0; j < M.cols(); ++j) M(i, j) = v[static_cast<std::size_t>(i * M.cols() + j)];
+    };
     bool seen_a = false, seen_b = false, seen_x = false, seen_u = false, seen_states = false, seen_inputs = false;
     std::string key;
     while (in >> key) {
@@ -58,17 +65,9 @@ LinearModelData parse_linear_model(const std::string& text, const std::string& n
         } else if (key == "trim_controls") {
             numbers(key, m.trim_controls.data(), 4), seen_u = true;
         } else if (key == "A") {
-            double v[81];
-            numbers(key, v, 81);
-            for (int i = 0; i < 9; ++i)
-                for (int j = 0; j < 9; ++j) m.A(i, j) = v[9 * i + j];
-            seen_a = true;
+            matrix(key, m.A), seen_a = true;
         } else if (key == "B") {
-            double v[36];
-            numbers(key, v, 36);
-            for (int i = 0; i < 9; ++i)
-                for (int j = 0; j < 4; ++j) m.B(i, j) = v[4 * i + j];
-            seen_b = true;
+            matrix(key, m.B), seen_b = true;
         } else {
             fail("unknown key '" + key + "'");
         }

@@ -79,6 +79,13 @@ public:
     double pitch_sign() const { return m_.B(2, 1) <= 0 ? 1.0 : -1.0; }
     // The same for the roll PD: positive gains damp when B(p, theta1c) < 0.
     double roll_sign() const { return m_.B(5, 2) <= 0 ? 1.0 : -1.0; }
+    // Rate dampers on the helicopter's measured p and q (a SAS outside the pilot's model): the
+    // control increments (0, theta1s, theta1c, 0) that oppose the rates for positive gains, with
+    // the signs of the model's responses B(q, theta1s) and B(p, theta1c).
+    Eigen::Vector4d rate_damping(double p, double q, double roll_rate_gain, double pitch_rate_gain) const {
+        const double sq = m_.B(2, 1) >= 0 ? 1.0 : -1.0, sp = m_.B(5, 2) >= 0 ? 1.0 : -1.0;
+        return {0.0, -sq * pitch_rate_gain * q, -sp * roll_rate_gain * p, 0.0};
+    }
     // A short text of the eigenvalues (for logging).
     std::string eigenvalue_report() const;
 

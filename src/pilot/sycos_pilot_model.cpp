@@ -142,11 +142,11 @@ void SycosPilotModel::end_of_step(double t0, double t1, std::span<double>) {
         if (position_valid_since_ < 0) y.position_weight = 0;
         else if (correction_fade_in > 0) y.position_weight = std::clamp((t - position_valid_since_) / correction_fade_in, 0.0, 1.0);
         else y.position_weight = 1;
-        const Eigen::Vector4d du = controller_->step(y, ref);
-        const auto& B = controller_->inverse().model().B;
-        const double sp = B(5, 2) >= 0 ? 1.0 : -1.0, sq = B(2, 1) >= 0 ? 1.0 : -1.0;
-        delta_collective = du(0), delta_longitudinal_cyclic = du(1) - sq * sas_pitch_rate_gain * pitch_rate_q,
-        delta_lateral_cyclic = du(2) - sp * sas_roll_rate_gain * roll_rate_p, delta_tail_collective = du(3);
+        const Eigen::Vector4d du = controller_->step(y, ref) +
+                                   controller_->inverse().rate_damping(roll_rate_p, pitch_rate_q, sas_roll_rate_gain,
+                                                                        sas_pitch_rate_gain);
+        delta_collective = du(0), delta_longitudinal_cyclic = du(1), delta_lateral_cyclic = du(2),
+        delta_tail_collective = du(3);
     }
     // Held after touchdown: the increments themselves, not the servo-lead commands that carry them.
     touchdown_collective_ = controller_->increments()(0);
