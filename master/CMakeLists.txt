@@ -22,9 +22,10 @@ add_library(rotorsim_master_core STATIC
   cosim.cpp
   csv_writer.cpp
   csv_compare.cpp
+  run_guard.cpp
   cli.cpp)
 target_link_libraries(rotorsim_master_core PUBLIC rotorsim_modeldesc rotorsim_fmi2_headers
-  PRIVATE PkgConfig::LIBZIP CLI11::CLI11 fmt::fmt ${CMAKE_DL_LIBS})
+  PRIVATE PkgConfig::LIBZIP CLI11::CLI11 fmt::fmt Threads::Threads ${CMAKE_DL_LIBS})
 # fmt is used in public headers' implementations only; tests using fmt link it themselves.
 # The schemas at run time: installed next to the binary, or (build tree, CI) the source tree.
 target_compile_definitions(rotorsim_master_core PRIVATE

@@ -1,11 +1,12 @@
 #include "master/cli.hpp"
 
-#include <atomic>
-#include <csignal>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <new>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -15,46 +16,87 @@
 #include "master/csv_compare.hpp"
 #include "master/fmu_instance.hpp"
 #include "master/scenario.hpp"
+#include "master/run_guard.hpp"
 #include "master/temp_dir.hpp"
 
 namespace rotorsim::master {
 namespace {
 
-std::atomic<bool> g_interrupted{false};
-
-extern "C" void on_signal(int) { g_interrupted.store(true); }
-
-// Ctrl-C or a CI timeout ends the run between steps, so the result file is closed and the
-// temporary folder removed instead of being left behind.
-void install_signal_handlers() {
-    struct sigaction sa{};
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, nullptr);
-    sigaction(SIGTERM, &sa, nullptr);
-}
+// A bad option value found after parsing (exit code 2, like CLI11's own usage errors).
+struct UsageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
 
 bool ends_with(const std::string& s, const std::string& suffix) {
     return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 struct RunArgs {
-    std::string file, output, expect, algorithm = "gauss-seidel";
-    std::optional<double> start, stop, step;
+    std::string file, output, expect, algorithm = "gauss-seidel", extract_limit = "4GiB";
+    std::optional<double> start, stop, step, step_timeout;
     std::vector<std::string> sets, records;
     double rtol = 1e-6, atol = 1e-9;
     bool log = false, no_progress = false, refuse_loops = false;
 };
 
+// "4GiB", "100M", "1.5 G", "65536": a byte count with an optional binary-multiple suffix.
+std::optional<std::uint64_t> parse_byte_size(const std::string& text) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+        v = std::stod(text, &used);
+    } catch (const std::exception&) {
+        return std::nullopt;
+    }
+    std::string unit = text.substr(used);
+    unit.erase(0, unit.find_first_not_of(' '));
+    static const std::pair<const char*, double> units[] = {
+        {"", 1}, {"B", 1}, {"K", 0x1p10}, {"KiB", 0x1p10}, {"M", 0x1p20}, {"MiB", 0x1p20}, {"G", 0x1p30},
+        {"GiB", 0x1p30}, {"T", 0x1p40}, {"TiB", 0x1p40}};
+    for (const auto& [name, factor] : units)
+        if (unit == name) {
+            double bytes = v * factor;
+            if (!(bytes >= 0) || bytes > 0x1p62) return std::nullopt;
+            return static_cast<std::uint64_t>(bytes);
+        }
+    return std::nullopt;
+}
+
+// The same file (an existing path naming the same inode), however it is spelt.
+bool same_file(const std::string& a, const std::string& b) {
+    struct stat sa{}, sb{};
+    return stat(a.c_str(), &sa) == 0 && stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+}
+
+void refuse_output_over_input(const std::string& output, const Scenario& s, const std::string& expect) {
+    if (output.empty() || output == "-") return;
+    std::vector<std::string> inputs = s.input_files;
+    if (!expect.empty()) inputs.push_back(expect);
+    for (const auto& in : inputs)
+        if (same_file(output, in))
+            throw InputError(fmt::format("--output {}: is {}, an input of this run; refusing to overwrite it", output,
+                                         in == output ? "the same file" : in));
+}
+
 int do_run(const RunArgs& a) {
-    install_signal_handlers();
-    TempDir tmp;
+    ZipLimits limits;
+    auto cap = parse_byte_size(a.extract_limit);
+    if (!cap || *cap == 0)
+        throw UsageError("--extract-limit " + a.extract_limit + ": not a size (e.g. 4GiB, 500M, 65536)");
+    limits.max_total_bytes = *cap;
+    if (a.step_timeout && !(*a.step_timeout > 0 && std::isfinite(*a.step_timeout)))
+        throw UsageError(fmt::format("--step-timeout {}: not a positive number of seconds", *a.step_timeout));
+    TempDir tmp(limits);
+    // Before any FMU is loaded (it forks a clean-up process) and before anything can hang.
+    RunGuard guard(tmp.path(), a.file, a.step_timeout);
     Scenario s;
     if (ends_with(a.file, ".fmu")) s = load_fmu_scenario(a.file, tmp);
     else if (ends_with(a.file, ".ssd") || ends_with(a.file, ".ssp")) s = load_ssp_scenario(a.file, tmp);
     else throw InputError(a.file + ": unknown file type (expected .fmu, .ssd or .ssp)");
     for (const auto& x : a.sets) add_set_option(s, x);
     for (const auto& x : a.records) add_record_option(s, x);
+    warn_unconnected_inputs(s);
+    refuse_output_over_input(a.output, s, a.expect);
 
     RunOptions opt;
     opt.start = a.start ? *a.start : s.start.value_or(0.0);
@@ -68,7 +110,8 @@ int do_run(const RunArgs& a) {
     opt.log_debug = a.log;
     opt.progress = !a.no_progress && isatty(STDERR_FILENO);
     opt.refuse_loops = a.refuse_loops;
-    opt.interrupted = &g_interrupted;
+    opt.interrupted = &guard.interrupted();
+    opt.call_watch = guard.call_watch();
     step_count(opt.start, opt.stop, opt.step, s.file);  // refuse a bad grid before creating the output
 
     // Without --output the rows go to stdout, unless they are only needed for --expect.
@@ -82,6 +125,7 @@ int do_run(const RunArgs& a) {
         r = run_scenario(s, opt, &w);
         w.close();
     }
+    guard.finished();
     if (r.ended_by_fmu) std::fprintf(stderr, "rotorsim-master: note: %s\n", r.note.c_str());
     if (!a.expect.empty()) {
         std::string shown = a.output.empty() ? "results" : a.output;
@@ -127,6 +171,10 @@ int run_cli(int argc, char** argv) {
     run->add_option("--atol", ra.atol, "absolute tolerance for --expect (default 1e-9)");
     run->add_flag("--refuse-loops", ra.refuse_loops, "fail on an algebraic loop instead of running it with a delay");
     run->add_flag("--no-progress", ra.no_progress, "no progress line on stderr");
+    run->add_option("--extract-limit", ra.extract_limit,
+                    "most bytes all FMU/SSP archives of the run may unpack to, together (default 4GiB)");
+    run->add_option("--step-timeout", ra.step_timeout,
+                    "seconds any one FMU call may take; in-process (without --isolate) the run then ends");
 
     std::string result, reference;
     double rtol = 1e-6, atol = 1e-9;
@@ -146,6 +194,9 @@ int run_cli(int argc, char** argv) {
     try {
         if (*run) return do_run(ra);
         return do_compare(result, reference, rtol, atol);
+    } catch (const UsageError& e) {
+        std::fprintf(stderr, "rotorsim-master: usage: %s\n", e.what());
+        return 2;
     } catch (const InputError& e) {
         std::fprintf(stderr, "rotorsim-master: %s\n", e.what());
     } catch (const SimulationError& e) {

@@ -1,5 +1,6 @@
 #include "master/cosim.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -81,7 +82,8 @@ bool transfer_and_set(std::vector<Comp>& comps, Comp& c, Buffer& buf, const std:
         switch (t.dst.kind) {
         case kReal: {
             double v = t.factor * src.r[t.src.pos] + t.offset;
-            changed |= buf.r[t.dst.pos] != v;
+            // NaN == NaN here: a NaN that stays NaN has settled (it is reported elsewhere).
+            changed |= buf.r[t.dst.pos] != v && !(std::isnan(v) && std::isnan(buf.r[t.dst.pos]));
             buf.r[t.dst.pos] = v;
             break;
         }
@@ -141,6 +143,11 @@ std::size_t step_count(double start, double stop, double h, const std::string& f
 }
 
 RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out) {
+    // Every call into an FMU is announced to the watch (if any), so that a call that never
+    // returns can be named: which FMU, which instance, which call, at what time.
+    auto watched = [&](std::size_t ci, const char* call, double t = 0, double h = 0) {
+        return WatchedCall(opt.call_watch, s.fmus[ci].get(), &s.names[ci], call, t, h);
+    };
     const std::size_t nsteps = step_count(opt.start, opt.stop, opt.step, s.file);
     const std::size_t nc = s.fmus.size();
 
@@ -204,35 +211,64 @@ RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out) {
 
     // Instantiate -> start values -> SetupExperiment -> EnterInitializationMode -> inputs and
     // exchange -> ExitInitializationMode (fmi2-cs-facts.md section 12).
-    for (std::size_t c = 0; c < nc; ++c) comps[c].inst = std::make_unique<Instance>(*s.fmus[c], s.names[c], opt.log_debug);
+    for (std::size_t c = 0; c < nc; ++c) {
+        auto w = watched(c, "fmi2Instantiate", opt.start);
+        comps[c].inst = std::make_unique<Instance>(*s.fmus[c], s.names[c], opt.log_debug);
+    }
     for (const auto& a : s.assignments)
-        if (s.var(a.target).causality != "input") set_value(*comps[a.target.comp].inst, s.var(a.target), a.value);
+        if (s.var(a.target).causality != "input") {
+            auto w = watched(a.target.comp, "fmi2Set* (start values)", opt.start);
+            set_value(*comps[a.target.comp].inst, s.var(a.target), a.value);
+        }
     for (std::size_t c = 0; c < nc; ++c) {
         std::optional<double> tol = s.tolerance;
         if (!tol) tol = s.fmus[c]->md().default_experiment.tolerance;
+        auto w = watched(c, "fmi2SetupExperiment", opt.start);
         comps[c].inst->setup_experiment(opt.start, opt.stop, tol);
     }
-    for (auto& c : comps) c.inst->enter_initialization();
+    for (std::size_t c = 0; c < nc; ++c) {
+        auto w = watched(c, "fmi2EnterInitializationMode", opt.start);
+        comps[c].inst->enter_initialization();
+    }
     for (const auto& a : s.assignments)
-        if (s.var(a.target).causality == "input") set_value(*comps[a.target.comp].inst, s.var(a.target), a.value);
-    // In topological order one pass settles every value; an algebraic loop gets a bounded
-    // fixed-point iteration (set and get may interleave in initialization mode).
-    const int max_passes = graph.loops.empty() ? 1 : 50;
+        if (s.var(a.target).causality == "input") {
+            auto w = watched(a.target.comp, "fmi2Set* (inputs)", opt.start);
+            set_value(*comps[a.target.comp].inst, s.var(a.target), a.value);
+        }
+    // The exchange is iterated to a fixed point (set and get may interleave in initialization
+    // mode). Without a cycle one pass in data-flow order settles every value and a second one
+    // confirms it; a cycle of components (A feeds B, B feeds A) needs more, even without an
+    // algebraic loop: one pass in declaration order would hand an input fed by a later component
+    // the 0 of an empty buffer instead of that component's initial output.
+    const int max_passes = 50;
     bool settled = false;
+    std::vector<std::string> unsettled;
     for (int pass = 0; pass < max_passes && !settled; ++pass) {
         settled = pass > 0;
+        unsettled.clear();
         for (std::size_t ci : graph.order) {
             Comp& c = comps[ci];
-            if (!c.init_in.empty() && transfer_and_set(comps, c, c.init_writes, c.init_in)) settled = false;
+            auto w = watched(ci, "initialization exchange (fmi2Set*/fmi2Get*)", opt.start);
+            if (!c.init_in.empty() && transfer_and_set(comps, c, c.init_writes, c.init_in)) {
+                settled = false;
+                unsettled.push_back(s.names[ci]);
+            }
             get_all(c, true);
         }
     }
-    if (!settled && max_passes > 1)
-        std::fprintf(stderr, "rotorsim-master: warning: %s: initial values of the algebraic loop did not settle in %d "
-                             "passes\n",
-                     s.file.c_str(), max_passes);
-    for (auto& c : comps) c.inst->exit_initialization();
-    for (auto& c : comps) get_all(c, false);
+    if (!settled)
+        std::fprintf(stderr, "rotorsim-master: warning: %s: initial values did not settle in %d passes of the "
+                             "initialization exchange (inputs of %s still changing); the run starts from the last "
+                             "pass\n",
+                     s.file.c_str(), max_passes, join(unsettled, ", ").c_str());
+    for (std::size_t c = 0; c < nc; ++c) {
+        auto w = watched(c, "fmi2ExitInitializationMode", opt.start);
+        comps[c].inst->exit_initialization();
+    }
+    for (std::size_t c = 0; c < nc; ++c) {
+        auto w = watched(c, "fmi2Get* (initial outputs)", opt.start);
+        get_all(comps[c], false);
+    }
 
     RunResult result;
     write_row(opt.start);
@@ -247,28 +283,51 @@ RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out) {
         const double t = opt.start + static_cast<double>(i) * opt.step;
         const double t_next = (i + 1 == nsteps) ? opt.stop : opt.start + static_cast<double>(i + 1) * opt.step;
         const double h = t_next - t;
+        // An FMU may end the simulation in this step (fmi2Discard + fmi2Terminated). If it got to
+        // the end of the step (fmi2LastSuccessfulTime = t + h, as the Reference FMU Stair does at
+        // t = 9), the step is complete: the others finish it too and its row is written, as
+        // fmusim and FMPy do. If it stopped inside the step, the last complete row stays the last.
         const Instance* ended = nullptr;
+        bool ended_inside_step = false;
+        auto step = [&](std::size_t ci) {
+            Comp& c = comps[ci];
+            auto w = watched(ci, "fmi2DoStep", t, h);
+            if (c.inst->do_step(t, h) == StepOutcome::Ok) return true;
+            if (!ended) ended = c.inst.get();
+            const double lst = c.inst->last_successful_time();
+            if (lst < t_next - 1e-9 * std::max(std::abs(t_next), h)) ended_inside_step = true;
+            return !ended_inside_step;
+        };
         if (opt.algorithm == Algorithm::GaussSeidel) {
             for (std::size_t ci : graph.order) {
                 Comp& c = comps[ci];
-                if (!c.step_in.empty()) transfer_and_set(comps, c, c.writes, c.step_in);
-                if (c.inst->do_step(t, h) == StepOutcome::Terminated) {
-                    ended = c.inst.get();
-                    break;
+                if (!c.step_in.empty()) {
+                    auto w = watched(ci, "fmi2Set* (inputs)", t);
+                    transfer_and_set(comps, c, c.writes, c.step_in);
                 }
-                get_all(c, false);
+                if (!step(ci)) break;
+                auto w = watched(ci, "fmi2Get* (outputs)", t_next);
+                get_all(c, false);  // after fmi2Terminated the values are meaningful (FMI 2.0 4.2.4)
             }
         } else {
             // Every component sees the others' outputs at t: all sets before any step.
-            for (auto& c : comps)
-                if (!c.step_in.empty()) transfer_and_set(comps, c, c.writes, c.step_in);
-            for (auto& c : comps)
-                if (c.inst->do_step(t, h) == StepOutcome::Terminated) {
-                    ended = c.inst.get();
-                    break;
+            for (std::size_t ci = 0; ci < nc; ++ci)
+                if (!comps[ci].step_in.empty()) {
+                    auto w = watched(ci, "fmi2Set* (inputs)", t);
+                    transfer_and_set(comps, comps[ci], comps[ci].writes, comps[ci].step_in);
                 }
-            if (!ended)
-                for (auto& c : comps) get_all(c, false);
+            for (std::size_t ci = 0; ci < nc; ++ci)
+                if (!step(ci)) break;
+            if (!ended_inside_step)
+                for (std::size_t ci = 0; ci < nc; ++ci) {
+                    auto w = watched(ci, "fmi2Get* (outputs)", t_next);
+                    get_all(comps[ci], false);
+                }
+        }
+        if (ended && !ended_inside_step) {
+            write_row(t_next);
+            result.end_time = t_next;
+            result.steps = i + 1;
         }
         if (ended) {
             result.ended_by_fmu = true;
@@ -294,11 +353,16 @@ RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out) {
     }
     if (progress_shown) std::fprintf(stderr, "\r\033[K");
     // Terminate explicitly (not in the destructors) so a failing fmi2Terminate is reported.
-    for (auto& c : comps) {
-        InstanceState st = c.inst->state();
-        if (st == InstanceState::StepComplete || st == InstanceState::StepFailed) c.inst->terminate();
+    for (std::size_t ci = 0; ci < nc; ++ci) {
+        InstanceState st = comps[ci].inst->state();
+        auto w = watched(ci, "fmi2Terminate", result.end_time);
+        if (st == InstanceState::StepComplete || st == InstanceState::StepFailed) comps[ci].inst->terminate();
     }
-    comps.clear();  // FreeInstance, while the libraries are still loaded
+    for (std::size_t ci = 0; ci < nc; ++ci) {  // FreeInstance, while the libraries are still loaded
+        auto w = watched(ci, "fmi2FreeInstance", result.end_time);
+        comps[ci].inst.reset();
+    }
+    comps.clear();
     return result;
 }
 

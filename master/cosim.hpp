@@ -7,6 +7,7 @@
 #include <string>
 
 #include "master/csv_writer.hpp"
+#include "master/run_guard.hpp"
 #include "master/scenario.hpp"
 
 namespace rotorsim::master {
@@ -20,6 +21,7 @@ struct RunOptions {
     bool progress = false;   // progress line on stderr
     bool refuse_loops = false;
     const std::atomic<bool>* interrupted = nullptr;  // set from a signal handler: stop cleanly
+    CallWatch* call_watch = nullptr;  // told of every FMU call, for the in-process call timeout
 };
 
 struct RunResult {

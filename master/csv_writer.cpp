@@ -1,8 +1,12 @@
 #include "master/csv_writer.hpp"
 
 #include <cerrno>
+#include <exception>
 #include <cstring>
 #include <stdexcept>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 #include <fmt/format.h>
 
@@ -23,22 +27,46 @@ std::string csv_quote(const std::string& s) {
 
 CsvWriter::CsvWriter(const std::string& path) : path_(path.empty() ? "-" : path) {
     if (path_ == "-") {
-        f_ = stdout;
+        fd_ = STDOUT_FILENO;
     } else {
-        f_ = std::fopen(path_.c_str(), "w");
-        if (!f_) throw std::runtime_error(path_ + ": cannot create result file: " + std::strerror(errno));
+        fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+        if (fd_ < 0) throw std::runtime_error(path_ + ": cannot create result file: " + std::strerror(errno));
         owned_ = true;
     }
-    last_flush_ = std::chrono::steady_clock::now();
 }
 
-CsvWriter::~CsvWriter() { close(); }
+CsvWriter::~CsvWriter() {
+    try {
+        close();
+    } catch (const std::exception&) {
+        // Already failing (this is the exception path): the first error is the one reported.
+    }
+}
 
 void CsvWriter::close() {
-    if (!f_) return;
-    if (owned_) std::fclose(f_);
-    else std::fflush(f_);
-    f_ = nullptr;
+    if (fd_ < 0) return;
+    int fd = fd_;
+    fd_ = -1;
+    if (!owned_) return;
+    const bool synced = ::fsync(fd) == 0 || errno == EINVAL;  // EINVAL: a pipe or special file
+    const int sync_errno = errno;
+    if (::close(fd) != 0 && errno != EINTR)
+        throw std::runtime_error(path_ + ": cannot close result file: " + std::strerror(errno));
+    if (!synced) throw std::runtime_error(path_ + ": cannot save result file: " + std::strerror(sync_errno));
+}
+
+void CsvWriter::write_line() {
+    const char* p = line_.data();
+    std::size_t left = line_.size();
+    while (left > 0) {
+        ssize_t w = ::write(fd_, p, left);
+        if (w < 0) {
+            if (errno == EINTR) continue;
+            throw std::runtime_error(path_ + ": write failed: " + std::strerror(errno));
+        }
+        p += w;
+        left -= static_cast<std::size_t>(w);
+    }
 }
 
 void CsvWriter::header(const std::vector<std::string>& columns) {
@@ -48,8 +76,7 @@ void CsvWriter::header(const std::vector<std::string>& columns) {
         line_ += csv_quote(c);
     }
     line_ += '\n';
-    std::fputs(line_.c_str(), f_);
-    std::fflush(f_);
+    write_line();
 }
 
 void CsvWriter::begin_row(double time) {
@@ -73,13 +100,7 @@ void CsvWriter::text(const std::string& v) {
 
 void CsvWriter::end_row() {
     line_ += '\n';
-    if (std::fwrite(line_.data(), 1, line_.size(), f_) != line_.size())
-        throw std::runtime_error(path_ + ": write failed: " + std::strerror(errno));
-    auto now = std::chrono::steady_clock::now();
-    if (now - last_flush_ > std::chrono::milliseconds(100)) {
-        std::fflush(f_);
-        last_flush_ = now;
-    }
+    write_line();
 }
 
 }  // namespace rotorsim::master

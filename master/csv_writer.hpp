@@ -1,10 +1,9 @@
 #pragma once
-// Result rows written as they are produced, so a run that fails half-way leaves every row up to
-// the failure on disk. Flushed at most every 100 ms during a run (a flush per step would cost a
-// syscall per communication step) and on close; an exception closes the file through the
-// destructor, so only a crash inside an FMU can lose the last 100 ms.
-#include <chrono>
-#include <cstdio>
+// Result rows written as they are produced, each complete row with one write() to the file: a run
+// that fails, is killed or crashes inside an FMU half-way leaves every completed row on disk and
+// never a row cut in half (the kernel has it once write() returns; the process can die at any
+// point after). That costs one system call per communication step (measured by bench_master);
+// close() also fsyncs a result file, so a finished run's results survive a power cut too.
 #include <string>
 #include <vector>
 
@@ -28,12 +27,11 @@ public:
     const std::string& path() const { return path_; }
 
 private:
-    void put_field(const std::string& s);
-    std::FILE* f_ = nullptr;
+    void write_line();
+    int fd_ = -1;
     bool owned_ = false;
     std::string path_;
     std::string line_;
-    std::chrono::steady_clock::time_point last_flush_;
 };
 
 // A field quoted when it must be (comma, quote, CR/LF, leading/trailing space).

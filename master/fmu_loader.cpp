@@ -73,13 +73,15 @@ std::string file_uri(const std::string& abs_path) {
     return out;
 }
 
-Fmu::Fmu(const std::string& fmu_path, const std::string& work_dir, const std::string& display)
+Fmu::Fmu(const std::string& fmu_path, const std::string& work_dir, const std::string& display,
+         ExtractionBudget* budget)
     : display_(display.empty() ? fmu_path : display), dir_(work_dir) {
     if (!is_file(fmu_path)) {
         struct stat st{};
         throw InputError(display_ + ": " + (stat(fmu_path.c_str(), &st) != 0 ? "no such file" : "not a regular file"));
     }
-    extract_zip(fmu_path, dir_, display_);
+    if (budget) extract_zip(fmu_path, dir_, display_, *budget);
+    else extract_zip(fmu_path, dir_, display_);
 
     const std::string md_path = dir_ + "/modelDescription.xml";
     if (!is_file(md_path)) throw InputError(display_ + ": modelDescription.xml: missing at the archive root");

@@ -7,6 +7,7 @@
 
 #include "fmu/fmi2/fmi2Functions.h"
 #include "master/model_description.hpp"
+#include "master/zip_extract.hpp"
 
 namespace rotorsim::master {
 
@@ -58,7 +59,9 @@ public:
     // Throws InputError naming the archive and the entry/element.
     // `display` names the archive in messages (default: fmu_path; an .ssp member passes
     // "scenario.ssp: resources/A.fmu" so messages never show the temporary folder).
-    Fmu(const std::string& fmu_path, const std::string& work_dir, const std::string& display = {});
+    // `budget`: the run's extraction budget (TempDir::budget()); null = a budget of its own.
+    Fmu(const std::string& fmu_path, const std::string& work_dir, const std::string& display = {},
+        ExtractionBudget* budget = nullptr);
     ~Fmu();
     Fmu(const Fmu&) = delete;
     Fmu& operator=(const Fmu&) = delete;

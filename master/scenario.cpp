@@ -1,6 +1,8 @@
 #include "master/scenario.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -105,6 +107,12 @@ std::optional<Value> parse_value(const ScalarVariable& v, const std::string& tex
     return std::nullopt;
 }
 
+std::string why_not_applicable(const Value& value) {
+    if (const double* d = std::get_if<double>(&value); d && !std::isfinite(*d))
+        return fmt::format("{} is not a finite number (refused: it would make the results NaN)", *d);
+    return "";
+}
+
 std::string why_not_settable(const ScalarVariable& v) {
     if (v.causality == "independent") return "the independent variable cannot be set";
     if (v.variability == "constant") return "it is a constant";
@@ -116,9 +124,11 @@ std::string why_not_settable(const ScalarVariable& v) {
 Scenario load_fmu_scenario(const std::string& fmu_path, TempDir& tmp) {
     Scenario s;
     s.file = fmu_path;
-    s.fmus.push_back(std::make_unique<Fmu>(fmu_path, tmp.make_subdir(fs::path(fmu_path).stem().string())));
+    s.fmus.push_back(
+        std::make_unique<Fmu>(fmu_path, tmp.make_subdir(fs::path(fmu_path).stem().string()), fmu_path, &tmp.budget()));
     const auto& md = s.fmus[0]->md();
     s.names.push_back(md.co_simulation->model_identifier);
+    s.input_files.push_back(fmu_path);
     s.start = md.default_experiment.start_time;
     s.stop = md.default_experiment.stop_time;
     s.step = md.default_experiment.step_size;
@@ -134,7 +144,7 @@ Scenario load_ssp_scenario(const std::string& path, TempDir& tmp) {
     std::string ssd_path = path, confine, prefix_display;
     if (ends_with(path, ".ssp")) {
         std::string dir = tmp.make_subdir("ssp");
-        extract_zip(path, dir, path);
+        extract_zip(path, dir, path, tmp.budget());
         ssd_path = dir + "/SystemStructure.ssd";
         if (!fs::is_regular_file(fs::symlink_status(ssd_path)))
             throw InputError(path + ": SystemStructure.ssd: missing at the archive root");
@@ -143,6 +153,11 @@ Scenario load_ssp_scenario(const std::string& path, TempDir& tmp) {
     }
     const std::string ssd_display = prefix_display.empty() ? path : prefix_display + "SystemStructure.ssd";
     SspSystem sys = read_ssd(ssd_path, ssd_display, confine);
+    s.input_files.push_back(path);
+    if (confine.empty()) {  // an .ssp's members are in the temporary folder: nothing to protect
+        for (const auto& c : sys.components) s.input_files.push_back(c.path);
+        s.input_files.insert(s.input_files.end(), sys.parameter_files.begin(), sys.parameter_files.end());
+    }
     s.file = ssd_display;
     s.system_name = sys.system_name;
     s.start = sys.start;
@@ -152,7 +167,7 @@ Scenario load_ssp_scenario(const std::string& path, TempDir& tmp) {
     for (const auto& c : sys.components) {
         std::string display = prefix_display.empty() ? c.path : prefix_display + c.source;
         s.names.push_back(c.name);
-        s.fmus.push_back(std::make_unique<Fmu>(c.path, tmp.make_subdir(c.name), display));
+        s.fmus.push_back(std::make_unique<Fmu>(c.path, tmp.make_subdir(c.name), display, &tmp.budget()));
     }
 
     // Each component connector must name one variable whose causality equals the kind.
@@ -262,14 +277,6 @@ Scenario load_ssp_scenario(const std::string& path, TempDir& tmp) {
         }
     }
 
-    // Unconnected inputs keep their start values; say so, since that is a classic silent error.
-    for (std::size_t i = 0; i < s.fmus.size(); ++i)
-        for (const auto& v : s.fmus[i]->md().variables)
-            if (v.causality == "input" && !fed.count(s.names[i] + "." + v.name))
-                std::fprintf(stderr, "rotorsim-master: warning: %s: input %s.%s is not connected; it keeps its start "
-                                     "value %s\n",
-                             s.file.c_str(), s.names[i].c_str(), v.name.c_str(), v.start.value_or("").c_str());
-
     // Element outputs first, then the system's own outputs (aliases of element outputs).
     std::vector<Column> system_columns = std::move(s.columns);
     s.columns.clear();
@@ -289,6 +296,8 @@ Scenario load_ssp_scenario(const std::string& path, TempDir& tmp) {
         if (!why.empty()) throw InputError(fmt::format("{}: cannot set {}: {}", p.where, s.qualified(target), why));
         auto val = parse_value(v, p.value);
         if (!val) throw InputError(fmt::format("{}: \"{}\" is not a valid {} value", p.where, p.value, p.type));
+        why = why_not_applicable(*val);
+        if (!why.empty()) throw InputError(fmt::format("{}: {}: {}", p.where, s.qualified(target), why));
         s.assignments.push_back({target, *val, p.where});
     };
     for (std::size_t i = 0; i < sys.components.size(); ++i)
@@ -346,7 +355,26 @@ void add_set_option(Scenario& s, const std::string& spec) {
                 throw InputError(fmt::format("{}: {}: {} is fed by a connection ({})", s.file, context, s.qualified(t), l.where));
         auto val = parse_value(v, text);
         if (!val) throw InputError(fmt::format("{}: {}: \"{}\" is not a valid {} value", s.file, context, text, v.type));
+        why = why_not_applicable(*val);
+        if (!why.empty()) throw InputError(fmt::format("{}: {}: {}", s.file, context, why));
         s.assignments.push_back({t, *val, context});
+    }
+}
+
+void warn_unconnected_inputs(const Scenario& s) {
+    if (!s.is_system) return;  // a single FMU's inputs are the user's to set, or to leave
+    std::set<std::pair<std::size_t, std::size_t>> fed;
+    for (const auto& l : s.links) fed.insert({l.dst.comp, l.dst.var});
+    for (const auto& [name, target] : s.system_inputs) fed.insert({target.comp, target.var});
+    for (const auto& a : s.assignments) fed.insert({a.target.comp, a.target.var});
+    for (std::size_t i = 0; i < s.fmus.size(); ++i) {
+        const auto& vars = s.fmus[i]->md().variables;
+        for (std::size_t k = 0; k < vars.size(); ++k)
+            if (vars[k].causality == "input" && !fed.count({i, k}))
+                std::fprintf(stderr, "rotorsim-master: warning: %s: input %s.%s is not connected; it keeps its start "
+                                     "value %s\n",
+                             s.file.c_str(), s.names[i].c_str(), vars[k].name.c_str(),
+                             vars[k].start.value_or("").c_str());
     }
 }
 

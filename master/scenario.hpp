@@ -53,6 +53,9 @@ struct Scenario {
     std::optional<double> start, stop, step, tolerance;
     // "<system>.<connector>" of system input/parameter connectors -> the element variables they feed.
     std::vector<std::pair<std::string, VarId>> system_inputs;
+    // Files on disk this run reads (the .fmu/.ssd/.ssp, an .ssd's FMUs and .ssv files), so that
+    // --output can never overwrite one of them.
+    std::vector<std::string> input_files;
 
     const ScalarVariable& var(const VarId& v) const { return fmus[v.comp]->md().variables[v.var]; }
     std::string qualified(const VarId& v) const;  // "Comp.var" (system) or "var"
@@ -67,9 +70,16 @@ Scenario load_ssp_scenario(const std::string& path, TempDir& tmp);
 void add_set_option(Scenario& s, const std::string& spec);
 // "--record Comp.var": an extra column (any variable, locals and parameters included).
 void add_record_option(Scenario& s, const std::string& name);
+// Warns, on stderr, of every input that nothing feeds: no connection, no system connector, no
+// .ssv value and no --set (it keeps its start value: a classic silent error). Call it once the
+// --set options are applied.
+void warn_unconnected_inputs(const Scenario& s);
 
 // Parses `text` as a value of the variable's type (XSD lexical forms). nullopt if it is not one.
 std::optional<Value> parse_value(const ScalarVariable& v, const std::string& text);
+// Why a value parsed for `v` may not be applied ("" = it may): a NaN or infinite Real, which the
+// XSD lexical form allows but which would only turn every result into NaN.
+std::string why_not_applicable(const Value& value);
 // Whether the master may set `v` before initialization / in initialization mode (FMI 2.0
 // section 4.2.4), and if not, why ("" = settable).
 std::string why_not_settable(const ScalarVariable& v);

@@ -27,6 +27,7 @@ struct Reader {
     std::string file;
     std::string base_dir;  // folder of the .ssd: relative URIs resolve against it
     std::string confine;   // lexical prefix every resolved path must keep ("" = none)
+    mutable std::vector<std::string> parameter_files;  // .ssv files read, in order
 
     [[noreturn]] void fail(const xmlNode* n, const std::string& element, const std::string& what) const {
         throw InputError(file + ": " + element + (n ? " (" + xml_where(n) + ")" : "") + ": " + what);
@@ -143,6 +144,7 @@ struct Reader {
             if (has_source && inline_values) fail(pb, element, "has both source and inline ParameterValues");
             if (has_source) {
                 std::string path = resolve(pb, element, source);
+                parameter_files.push_back(path);
                 std::string display = file + ": " + source;
                 XmlDocPtr doc = load_xml(path, display);
                 const xmlNode* root = xmlDocGetRootElement(doc.get());
@@ -243,6 +245,7 @@ SspSystem read_ssd(const std::string& path, const std::string& display, const st
         c.parameters = r.read_bindings(e, en);
         sys.components.push_back(std::move(c));
     }
+    sys.parameter_files = r.parameter_files;
     if (sys.components.empty()) r.fail(system, "System \"" + sys.system_name + "\"", "no components");
 
     for (const xmlNode* cn : r.kids(r.kid(system, kSsdNs, "Connections"), kSsdNs, "Connection")) {

@@ -48,6 +48,7 @@ struct SspSystem {
     std::vector<SspComponent> components;
     std::vector<SspConnection> connections;
     std::optional<double> start, stop, step;  // step from the org.example.rotorsim annotation
+    std::vector<std::string> parameter_files;  // resolved paths of the .ssv files it read
 };
 
 // Validates `path` against SystemStructureDescription.xsd and reads it. `confine_dir`, if not

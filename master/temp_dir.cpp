@@ -13,7 +13,7 @@
 
 namespace rotorsim::master {
 
-TempDir::TempDir() {
+TempDir::TempDir(const ZipLimits& limits) : budget_(limits) {
     const char* tmp = std::getenv("TMPDIR");
     std::string base = (tmp && *tmp) ? tmp : "/tmp";
     while (base.size() > 1 && base.back() == '/') base.pop_back();

@@ -68,6 +68,7 @@ add_executable(master_cli_tests
   cli/negative_test.cpp
   cli/ssp_test.cpp
   cli/compare_test.cpp
+  cli/robustness_test.cpp
   test_support.cpp)
 target_link_libraries(master_cli_tests PRIVATE rotorsim_master_core PkgConfig::LIBZIP fmt::fmt GTest::gtest_main)
 target_compile_definitions(master_cli_tests PRIVATE ${MASTER_TEST_DEFS})

@@ -42,7 +42,7 @@ std::vector<std::string> Sandbox::listing(const std::string& dir) {
     return out;
 }
 
-RunOutput run_master(const Sandbox& sb, const std::vector<std::string>& args) {
+int start_master(const Sandbox& sb, const std::vector<std::string>& args) {
     const std::string out_file = sb.root + "/stdout.txt", err_file = sb.root + "/stderr.txt";
     pid_t pid = fork();
     if (pid < 0) throw std::runtime_error("fork failed");
@@ -62,6 +62,11 @@ RunOutput run_master(const Sandbox& sb, const std::vector<std::string>& args) {
         execv(exe.c_str(), argv.data());
         _exit(127);
     }
+    return pid;
+}
+
+RunOutput wait_master(const Sandbox& sb, int pid) {
+    const std::string out_file = sb.root + "/stdout.txt", err_file = sb.root + "/stderr.txt";
     int status = 0;
     waitpid(pid, &status, 0);
     RunOutput r;
@@ -71,6 +76,18 @@ RunOutput run_master(const Sandbox& sb, const std::vector<std::string>& args) {
     fs::remove(out_file);
     fs::remove(err_file);
     return r;
+}
+
+RunOutput run_master(const Sandbox& sb, const std::vector<std::string>& args) {
+    return wait_master(sb, start_master(sb, args));
+}
+
+bool becomes_empty(const std::string& dir, double seconds) {
+    for (int i = 0; i <= static_cast<int>(seconds * 100); ++i) {
+        if (Sandbox::listing(dir).empty()) return true;
+        usleep(10000);
+    }
+    return Sandbox::listing(dir).empty();
 }
 
 void write_zip(const std::string& path, const std::vector<ZipEntry>& entries) {
@@ -87,7 +104,7 @@ void write_zip(const std::string& path, const std::vector<ZipEntry>& entries) {
             zip_source_free(src);
             throw std::runtime_error("zip_file_add failed for " + e.name + ": " + zip_strerror(z));
         }
-        mode_t mode = e.symlink ? (S_IFLNK | 0777) : (S_IFREG | 0644);
+        mode_t mode = e.unix_mode ? *e.unix_mode : e.symlink ? (S_IFLNK | 0777) : (S_IFREG | 0644);
         zip_file_set_external_attributes(z, static_cast<zip_uint64_t>(idx), 0, ZIP_OPSYS_UNIX,
                                          static_cast<zip_uint32_t>(mode) << 16);
     }

@@ -1,6 +1,7 @@
 #pragma once
 // Helpers for the master tests: a sandbox (fresh TMPDIR and cwd for each run of the binary),
 // running rotorsim-master as a child process, and building (deliberately broken) zips with libzip.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,11 +22,19 @@ struct RunOutput {
 
 // Runs the built rotorsim-master with `args`, cwd = sb.cwd and TMPDIR = sb.tmp.
 RunOutput run_master(const Sandbox& sb, const std::vector<std::string>& args);
+// The same in two halves, for tests that act on the running master (signals): start it, then
+// wait for it and collect its output.
+int start_master(const Sandbox& sb, const std::vector<std::string>& args);  // returns the pid
+RunOutput wait_master(const Sandbox& sb, int pid);
+// Waits up to `seconds` for `dir` to be empty (a clean-up process may finish just after the
+// master); returns whether it is.
+bool becomes_empty(const std::string& dir, double seconds);
 
 struct ZipEntry {
     std::string name;
     std::string data;
     bool symlink = false;  // stored with Unix mode S_IFLNK, data = link target
+    std::optional<unsigned> unix_mode = {};  // the external attributes' Unix mode, if not the usual
 };
 void write_zip(const std::string& path, const std::vector<ZipEntry>& entries);
 

@@ -4,6 +4,7 @@
  *   TEST_FMU_FEEDTHROUGH  Real/Integer/Boolean/String inputs fed straight to outputs, plus a
  *                         closed-form "integrator" x = x0 + k*(t - t0) with no feedthrough
  *   TEST_FMU_STAIRS       counter output; returns fmi2Discard + fmi2Terminated at t = stop_at
+ *                         (inside a step, or at its end when stop_at is a communication point)
  *   TEST_FMU_FAILING      y = t; returns fmi2Error from the step that would pass fail_at
  * Every instance owns its data (no globals), so two components may share one FMU. */
 #include <math.h>
@@ -278,8 +279,10 @@ fmi2Status fmi2DoStep(fmi2Component cc, fmi2Real t, fmi2Real h, fmi2Boolean noSe
         return fmi2Error;
     }
 #if defined(TEST_FMU_STAIRS)
-    if (t + h > c->r[R_STOP_AT] + 1e-12) {
-        c->time = c->r[R_STOP_AT];
+    /* A step that reaches stop_at ends the simulation there: inside the step (lastSuccessfulTime
+     * < t + h), or exactly at its end, which completes the step (the Reference FMU Stair at t = 9). */
+    if (t + h > c->r[R_STOP_AT] - 1e-12) {
+        c->time = (t + h < c->r[R_STOP_AT]) ? t + h : c->r[R_STOP_AT];
         compute(c);
         c->terminated = 1;
         c->state = S_STEP_FAILED;
