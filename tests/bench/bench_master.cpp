@@ -60,12 +60,16 @@ double bare_ns_per_step(const Fmu& fmu, double t0, double h, std::size_t steps) 
     return ns / static_cast<double>(steps);
 }
 
-double master_ns_per_step(Scenario& s, double t0, double h, std::size_t steps, bool csv) {
+// `csv_path` empty: no result file. Rows go out with one write() each (so that a crash loses no
+// completed row): "/dev/null" costs the formatting and the system call, a file in $TMPDIR also
+// the page cache.
+double master_ns_per_step(Scenario& s, double t0, double h, std::size_t steps, const std::string& csv_path) {
     RunOptions opt;
     opt.start = t0;
     opt.step = h;
     opt.stop = t0 + h * static_cast<double>(steps);
-    CsvWriter w("/dev/null");
+    CsvWriter w(csv_path.empty() ? "/dev/null" : csv_path);
+    const bool csv = !csv_path.empty();
     auto start = Clock::now();
     run_scenario(s, opt, csv ? &w : nullptr);
     double ns = std::chrono::duration<double, std::nano>(Clock::now() - start).count();
@@ -84,16 +88,51 @@ void bench(const std::string& path, std::size_t steps) {
     double h = de.step_size.value_or(1e-3);
     // Warm-up, then best of three, so page faults and frequency ramps do not count.
     bare_ns_per_step(*s.fmus[0], t0, h, steps / 10 + 1);
-    double bare = 1e300, master = 1e300, master_csv = 1e300;
+    const std::string file = tmp.path() + "/results.csv";
+    double bare = 1e300, master = 1e300, master_csv = 1e300, master_file = 1e300;
     for (int rep = 0; rep < 3; ++rep) {
         bare = std::min(bare, bare_ns_per_step(*s.fmus[0], t0, h, steps));
-        master = std::min(master, master_ns_per_step(s, t0, h, steps, false));
-        master_csv = std::min(master_csv, master_ns_per_step(s, t0, h, steps, true));
+        master = std::min(master, master_ns_per_step(s, t0, h, steps, ""));
+        master_csv = std::min(master_csv, master_ns_per_step(s, t0, h, steps, "/dev/null"));
+        master_file = std::min(master_file, master_ns_per_step(s, t0, h, steps, file));
     }
     std::printf("%-28s %8zu steps  bare %9.1f ns/step  master %9.1f ns/step (x%.2f, +%.1f ns)  "
-                "master+CSV %9.1f ns/step (x%.2f)\n",
+                "master+CSV %9.1f ns/step (x%.2f)  master+CSV file %9.1f ns/step (x%.2f)\n",
                 std::filesystem::path(path).filename().c_str(), steps, bare, master, master / bare, master - bare,
-                master_csv, master_csv / bare);
+                master_csv, master_csv / bare, master_file, master_file / bare);
+}
+
+// What the crash-safe row writing costs by itself: one write() of a typical row to a file, against
+// appending it to a memory buffer (what a writer that flushes every N rows does per row).
+void bench_row_write() {
+    TempDir tmp;
+    const std::string path = tmp.path() + "/rows.csv";
+    const std::string row(120, '1');
+    const int n = 200000;
+    double syscall_ns = 1e300, buffered_ns = 1e300;
+    for (int rep = 0; rep < 3; ++rep) {
+        {
+            CsvWriter w(path);
+            auto start = Clock::now();
+            for (int i = 0; i < n; ++i) {
+                w.begin_row(i);
+                w.text(row);
+                w.end_row();
+            }
+            syscall_ns = std::min(syscall_ns, std::chrono::duration<double, std::nano>(Clock::now() - start).count() / n);
+        }
+        std::string buffer;
+        buffer.reserve(static_cast<std::size_t>(n) * 140);
+        auto start = Clock::now();
+        for (int i = 0; i < n; ++i) {
+            fmt::format_to(std::back_inserter(buffer), "{},\"{}\"\n", i, row);
+        }
+        buffered_ns = std::min(buffered_ns, std::chrono::duration<double, std::nano>(Clock::now() - start).count() / n);
+        if (buffer.size() == 1) std::printf("?");  // keep the buffer alive
+    }
+    std::printf("result row of 130 bytes          one write() per row %7.1f ns/row  in a memory buffer %7.1f ns/row "
+                "(x%.2f)\n",
+                syscall_ns, buffered_ns, syscall_ns / buffered_ns);
 }
 
 }  // namespace
@@ -104,6 +143,7 @@ int main(int argc, char** argv) {
         bench(BENCH_TEST_FMU, 200000);
         bench(BENCH_SHIP_FMU, 20000);
         for (int i = 1; i < argc; ++i) bench(argv[i], 20000);
+        bench_row_write();
     } catch (const std::exception& e) {
         std::fprintf(stderr, "bench_master: %s\n", e.what());
         return 1;
