@@ -23,6 +23,13 @@ if(ROTORSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# Any sanitizer build: ROTORSIM_SANITIZE, or sanitizer flags given directly (the local
+# ThreadSanitizer build of README.md). FMUs then link the shared C++ runtime, and tests that
+# check the release packaging or run long take their sanitizer branch.
+set(ROTORSIM_ANY_SANITIZER OFF)
+if(ROTORSIM_SANITIZE OR CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+  set(ROTORSIM_ANY_SANITIZER ON)
+endif()
 
 # ---- dependencies (Debian packages; see README) ------------------------------------------
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -51,9 +51,11 @@ function(rotorsim_add_fmu)
   set_target_properties(${name} PROPERTIES
     PREFIX "" OUTPUT_NAME ${name} SUFFIX ".so"
     LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fmu_binaries)
-  if(NOT ROTORSIM_SANITIZE)
+  if(NOT ROTORSIM_ANY_SANITIZER)
     # Not in sanitizer builds: a static libstdc++ allocates its exception pool inside the .so,
-    # and LeakSanitizer reports it as leaked once the importer dlcloses the FMU.
+    # and LeakSanitizer reports it as leaked once the importer dlcloses the FMU; and a private
+    # copy hides from ThreadSanitizer the runtime calls it intercepts (__cxa_guard_*, the
+    # static-initialization locks), so it would report races that are not there.
     target_link_options(${name} PRIVATE -static-libstdc++ -static-libgcc)
   endif()
   target_link_options(${name} PRIVATE

@@ -11,15 +11,16 @@ get_property(product_fmus GLOBAL PROPERTY ROTORSIM_FMUS)
 set(test_fmus ${product_fmus} ${CMAKE_BINARY_DIR}/test_fmus/Oscillator.fmu)
 string(REPLACE ";" "\\;" test_fmus_escaped "${test_fmus}")
 
-add_executable(fmu_abi_tests fmu_loader.cpp fmu_conformance_test.cpp oscillator_test.cpp helicopter_fmu_test.cpp sensors_test.cpp)
+add_executable(fmu_abi_tests fmu_loader.cpp fmu_conformance_test.cpp oscillator_test.cpp helicopter_fmu_test.cpp sensors_test.cpp
+               multi_instance_test.cpp)
 target_link_libraries(fmu_abi_tests PRIVATE rotorsim_modeldesc rotorsim_fmi2_headers PkgConfig::LIBZIP
-                      GTest::gtest_main ${CMAKE_DL_LIBS})
+                      GTest::gtest_main Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(fmu_abi_tests PRIVATE
   "ROTORSIM_TEST_FMUS=\"${test_fmus_escaped}\""
   ROTORSIM_OSCILLATOR_FMU="${CMAKE_BINARY_DIR}/test_fmus/Oscillator.fmu"
   ROTORSIM_FMI2_XSD="${ROTORSIM_FMI2_XSD}"
   ROTORSIM_FMU_DIR="${ROTORSIM_FMU_DIR}"
-  ROTORSIM_SANITIZED=$<BOOL:${ROTORSIM_SANITIZE}>)
+  ROTORSIM_SANITIZED=$<BOOL:${ROTORSIM_ANY_SANITIZER}>)
 add_dependencies(fmu_abi_tests Oscillator_fmu)
 foreach(f ${product_fmus})
   get_filename_component(n ${f} NAME_WE)
