@@ -1,6 +1,7 @@
 #include "ode/cvode_integrator.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <exception>
 #include <string>
 #include <vector>
@@ -12,6 +13,17 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 namespace rotorsim::ode {
+
+namespace {
+// CVODE's name for a return flag. SUNDIALS 6 CVodeGetReturnFlagName returns a string it
+// malloc'ed for the caller, so every failure message leaked it; copy and free it here.
+std::string flag_name(int flag) {
+    char* name = CVodeGetReturnFlagName(flag);
+    std::string s = name ? name : "flag " + std::to_string(flag);
+    std::free(name);
+    return s;
+}
+}  // namespace
 
 struct CvodeIntegrator::Impl {
     RightHandSide rhs;
@@ -41,7 +53,7 @@ struct CvodeIntegrator::Impl {
     }
 
     static void check(int flag, const char* what) {
-        if (flag < 0) throw IntegrationError(std::string("CVODE ") + what + " failed: " + CVodeGetReturnFlagName(flag));
+        if (flag < 0) throw IntegrationError(std::string("CVODE ") + what + " failed: " + flag_name(flag));
     }
 };
 
@@ -92,7 +104,7 @@ void CvodeIntegrator::integrate(double t0, double t1, std::span<double> x) {
     if (m.rhs_failure) std::rethrow_exception(m.rhs_failure);
     if (flag < 0)
         throw IntegrationError(std::string("CVODE failed at t = ") + std::to_string(t_reached) + " s: " +
-                               CVodeGetReturnFlagName(flag));
+                               flag_name(flag));
     const double* y = N_VGetArrayPointer_Serial(m.y);
     for (std::size_t i = 0; i < size_; ++i)
         if (!std::isfinite(y[i])) throw IntegrationError("state " + std::to_string(i) + " became non-finite");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <locale>
 #include <sstream>
 #include <stdexcept>
 
@@ -14,13 +15,18 @@ namespace rotorsim::pilot {
 
 LinearModelData parse_linear_model(const std::string& text, const std::string& name) {
     LinearModelData m;
+    // Every stream here reads in the classic "C" locale: a stream takes the process-wide global
+    // C++ locale, which an importer may have set (std::locale::global) to one that writes 0,5;
+    // an FMU linked with the shared C++ runtime would then misread the file.
     std::istringstream lines(text);
+    lines.imbue(std::locale::classic());
     std::string line, all;
     // Strip comments; keep "source" lines whole.
     while (std::getline(lines, line)) {
         const auto hash = line.find('#');
         if (hash != std::string::npos) line.erase(hash);
         std::istringstream ls(line);
+        ls.imbue(std::locale::classic());
         std::string first;
         if (ls >> first && first == "source") {
             std::string rest;
@@ -31,6 +37,7 @@ LinearModelData parse_linear_model(const std::string& text, const std::string& n
         all += line + "\n";
     }
     std::istringstream in(all);
+    in.imbue(std::locale::classic());
     auto fail = [&](const std::string& what) { throw std::runtime_error(name + ": " + what); };
     auto numbers = [&](const std::string& key, double* out, int n) {
         for (int i = 0; i < n; ++i)
@@ -91,6 +98,7 @@ LinearModelData read_linear_model(const std::string& path) {
 
 std::string format_linear_model(const LinearModelData& m) {
     std::ostringstream o;
+    o.imbue(std::locale::classic());  // the file format has decimal points whatever the locale
     o.precision(12);
     o << "# rotorsim linear model for the SYCOS pilot (format: src/pilot/sycos.hpp)\n";
     o << "vehicle " << (m.vehicle.empty() ? "unnamed" : m.vehicle) << "\n";
@@ -176,6 +184,7 @@ ConstrainedInverse::LinearTrim ConstrainedInverse::linear_trim(const Eigen::Vect
 
 std::string ConstrainedInverse::eigenvalue_report() const {
     std::ostringstream o;
+    o.imbue(std::locale::classic());  // an FMU output string: not in the importer's global locale
     o.precision(6);
     o << "SYCOS constrained system at " << m_.speed << " m/s (cond(Dbar) = " << dbar_condition_ << "):";
     for (const auto& e : eig_) o << " " << e.real() << (e.imag() < 0 ? "" : "+") << e.imag() << "i";

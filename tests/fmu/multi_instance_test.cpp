@@ -28,6 +28,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <locale>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -392,10 +393,10 @@ std::string first_difference(const Trace& lone, const Trace& fleet, const Probe&
             std::memcpy(&x, &a.bits[j], sizeof x);
             std::memcpy(&y, &b.bits[j], sizeof y);
             if (j < probe.reals.size())
-                std::snprintf(buf, sizeof buf, "%s at t = %g s: %.17g alone, %.17g in the fleet", probe.names[j].c_str(),
+                std::snprintf(buf, sizeof buf, "%s at t = %g s: %.17g in the reference run, %.17g in this one", probe.names[j].c_str(),
                               n * sc.step, x, y);
             else
-                std::snprintf(buf, sizeof buf, "%s at t = %g s: %llu alone, %llu in the fleet", probe.names[j].c_str(),
+                std::snprintf(buf, sizeof buf, "%s at t = %g s: %llu in the reference run, %llu in this one", probe.names[j].c_str(),
                               n * sc.step, static_cast<unsigned long long>(a.bits[j]),
                               static_cast<unsigned long long>(b.bits[j]));
             return buf;
@@ -403,7 +404,7 @@ std::string first_difference(const Trace& lone, const Trace& fleet, const Probe&
         for (std::size_t j = 0; j < a.strings.size(); ++j)
             if (a.strings[j] != b.strings[j])
                 return probe.names[a.bits.size() + j] + " at t = " + std::to_string(n * sc.step) + " s differs: '" +
-                       a.strings[j] + "' alone, '" + b.strings[j] + "' in the fleet";
+                       a.strings[j] + "' in the reference run, '" + b.strings[j] + "' in this one";
     }
     return {};
 }
@@ -482,6 +483,33 @@ TEST_P(MultiInstance, two_threads_of_instances_match_their_lone_runs_bit_for_bit
         ASSERT_EQ(errors[th], "") << "thread " << th;
         expect_matches(configs[th], traces[th]);
     }
+}
+
+// The one piece of process-wide state an FMU cannot avoid sharing with its importer is the
+// runtime's: here the global C++ locale, which a stream takes when it is made. An importer that
+// sets a locale with a decimal comma must not change what the pilot reads from its linear-model
+// file or writes in its eigenvalue report. (An FMU linked with its own static C++ runtime, as
+// the release FMUs are, has a private global locale; this bites with the shared runtime, as in
+// the sanitizer builds.)
+TEST(ProcessWideState, the_pilot_runs_alike_whatever_global_locale_the_importer_set) {
+    struct DecimalComma : std::numpunct<char> {
+        char do_decimal_point() const override { return ','; }
+    };
+    const Scenario& sc = scenario("SycosPilot");
+    LoadedFmu fmu(product_fmu("SycosPilot.fmu"));
+    const Probe probe(fmu.md());
+    const Trace classic = lone_run(fmu, sc, probe, 3);
+    const std::locale before = std::locale::global(std::locale(std::locale::classic(), new DecimalComma));
+    Trace comma;
+    std::string error;
+    try {
+        comma = lone_run(fmu, sc, probe, 3);
+    } catch (const std::exception& e) {
+        error = e.what();
+    }
+    std::locale::global(before);
+    ASSERT_EQ(error, "");
+    EXPECT_EQ(first_difference(classic, comma, probe, sc), "");
 }
 
 // A product FMU added later without a scenario here would otherwise go untested.
