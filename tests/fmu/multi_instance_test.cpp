@@ -43,8 +43,10 @@ using namespace rotorsim::test;
 namespace {
 
 #if ROTORSIM_SANITIZED
-// Under ASan+UBSan the helicopters run about ten times slower; 20 instances (10 per thread) still
-// interleave far more instances than any shared state could hide behind, at a fifth of the cost.
+// Fewer instances in sanitizer builds, for CI time only: under ASan+UBSan (-O1) a helicopter
+// instance runs about 16 times slower than in Release (measured: 20 Bo105 instances 3.9 s, 50 in
+// Release 0.57 s), so 50 would add about a minute to the sanitizer job. Sharing between
+// instances shows with any two of them, so 20 (10 per thread) lose nothing of what is tested.
 constexpr int kInstances = 20;
 #else
 constexpr int kInstances = 50;
