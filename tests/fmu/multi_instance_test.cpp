@@ -45,8 +45,9 @@ namespace {
 #if ROTORSIM_SANITIZED
 // Fewer instances in sanitizer builds, for CI time only: under ASan+UBSan (-O1) a helicopter
 // instance runs about 16 times slower than in Release (measured: 20 Bo105 instances 3.9 s, 50 in
-// Release 0.57 s), so 50 would add about a minute to the sanitizer job. Sharing between
-// instances shows with any two of them, so 20 (10 per thread) lose nothing of what is tested.
+// Release 0.57 s), so 50 would add about a minute to the sanitizer job. State shared between
+// instances shows with any two of them; only a limit between 20 and 50 instances (a fixed-size
+// pool, say) would be missed here, and the Release run has the 50.
 constexpr int kInstances = 20;
 #else
 constexpr int kInstances = 50;
