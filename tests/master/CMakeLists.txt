@@ -73,3 +73,9 @@ target_link_libraries(master_cli_tests PRIVATE rotorsim_master_core PkgConfig::L
 target_compile_definitions(master_cli_tests PRIVATE ${MASTER_TEST_DEFS})
 add_dependencies(master_cli_tests rotorsim-master master_test_fmus)
 gtest_discover_tests(master_cli_tests TEST_PREFIX "master.cli." DISCOVERY_TIMEOUT 60)
+
+# ---- measuring tool: an FMU with a large modelDescription (not a test) ---------------------
+add_executable(master_make_large_fmu tools/make_large_fmu.cpp test_support.cpp)
+target_link_libraries(master_make_large_fmu PRIVATE PkgConfig::LIBZIP)
+target_compile_definitions(master_make_large_fmu PRIVATE ${MASTER_TEST_DEFS})
+add_dependencies(master_make_large_fmu master_test_fmus)

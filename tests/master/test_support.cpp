@@ -1,6 +1,7 @@
 #include "test_support.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -122,6 +123,90 @@ std::string replace(std::string s, const std::string& from, const std::string& t
     auto pos = s.find(from);
     if (pos == std::string::npos) throw std::runtime_error("replace: \"" + from + "\" not found");
     return s.replace(pos, from.size(), to);
+}
+
+std::string large_model_description(std::size_t extra) {
+    static const char* const subsystems[] = {"mainRotor.blade", "tailRotor.blade", "fuselage.panel", "engine.stage",
+                                             "gearbox.mesh", "flightControls.actuator", "landingGear.strut"};
+    static const char* const units[] = {"rad", "rad/s", "N", "N.m", "kg", "Pa", "K"};
+    std::string vars, outputs, derivatives, initial;
+    vars.reserve(extra * 160);
+    char buf[512];
+    std::size_t prev_state = 0;
+    for (std::size_t k = 0; k < extra; ++k) {
+        const std::size_t index = 13 + k;  // Feedthrough's own variables are 1..12
+        const unsigned cls = static_cast<unsigned>(k % 100);
+        const std::string name = std::string(subsystems[k % 7]) + "[" + std::to_string(k / 1000 + 1) +
+                                 "].elem[" + std::to_string(k % 1000 + 1) + "]";
+        const char* unit = units[k % 7];
+        const unsigned long vr = 1000 + k;
+        if (cls == 0) {  // output: an alias of x (vr 4), the only extra value the library is asked for
+            std::snprintf(buf, sizeof buf,
+                          "    <ScalarVariable name=\"%s.y\" valueReference=\"4\" description=\"Monitored "
+                          "output of the element\" causality=\"output\"><Real unit=\"m\"/></ScalarVariable>\n",
+                          name.c_str());
+            outputs += "      <Unknown index=\"" + std::to_string(index) + "\" dependencies=\"\"/>\n";
+            initial += "      <Unknown index=\"" + std::to_string(index) + "\"/>\n";
+        } else if (cls <= 10 && cls % 2 == 1) {  // state, initial exact
+            std::snprintf(buf, sizeof buf,
+                          "    <ScalarVariable name=\"%s.s\" valueReference=\"%lu\" description=\"Deflection "
+                          "state\" initial=\"exact\"><Real unit=\"m\" start=\"0\"/></ScalarVariable>\n",
+                          name.c_str(), vr);
+            prev_state = index;
+        } else if (cls <= 10) {  // derivative of the state just before
+            std::snprintf(buf, sizeof buf,
+                          "    <ScalarVariable name=\"%s.der_s\" valueReference=\"%lu\" description=\"Deflection "
+                          "rate\"><Real unit=\"m/s\" derivative=\"%zu\"/></ScalarVariable>\n",
+                          name.c_str(), vr, prev_state);
+            derivatives += "      <Unknown index=\"" + std::to_string(index) + "\"/>\n";
+            initial += "      <Unknown index=\"" + std::to_string(index) + "\"/>\n";
+        } else if (cls <= 35) {  // Real parameter
+            std::snprintf(buf, sizeof buf,
+                          "    <ScalarVariable name=\"%s.p%u\" valueReference=\"%lu\" description=\"Design "
+                          "parameter\" causality=\"parameter\" variability=\"fixed\"><Real unit=\"%s\" "
+                          "start=\"%.6g\"/></ScalarVariable>\n",
+                          name.c_str(), cls, vr, unit, 0.125 * static_cast<double>(k % 97));
+        } else if (cls <= 37) {  // Integer parameter
+            std::snprintf(buf, sizeof buf,
+                          "    <ScalarVariable name=\"%s.n%u\" valueReference=\"%lu\" causality=\"parameter\" "
+                          "variability=\"tunable\"><Integer start=\"3\"/></ScalarVariable>\n",
+                          name.c_str(), cls, vr);
+        } else if (cls == 38) {  // Boolean parameter
+            std::snprintf(buf, sizeof buf,
+                          "    <ScalarVariable name=\"%s.enabled\" valueReference=\"%lu\" causality=\"parameter\" "
+                          "variability=\"fixed\"><Boolean start=\"true\"/></ScalarVariable>\n",
+                          name.c_str(), vr);
+        } else if (cls <= 40) {  // calculated parameter
+            std::snprintf(buf, sizeof buf,
+                          "    <ScalarVariable name=\"%s.c%u\" valueReference=\"%lu\" description=\"Derived "
+                          "parameter\" causality=\"calculatedParameter\" variability=\"fixed\"><Real "
+                          "unit=\"%s\"/></ScalarVariable>\n",
+                          name.c_str(), cls, vr, unit);
+            initial += "      <Unknown index=\"" + std::to_string(index) + "\"/>\n";
+        } else if (cls <= 45) {  // discrete Integer local
+            std::snprintf(buf, sizeof buf,
+                          "    <ScalarVariable name=\"%s.mode%u\" valueReference=\"%lu\" variability=\"discrete\">"
+                          "<Integer/></ScalarVariable>\n",
+                          name.c_str(), cls, vr);
+        } else {  // continuous Real local
+            std::snprintf(buf, sizeof buf,
+                          "    <ScalarVariable name=\"%s.v%u\" valueReference=\"%lu\" description=\"Internal "
+                          "signal\"><Real unit=\"%s\"/></ScalarVariable>\n",
+                          name.c_str(), cls, vr, unit);
+        }
+        vars += buf;
+    }
+    std::string xml = test_xml("Feedthrough");
+    std::string unit_defs;
+    for (const char* u : units) unit_defs += "    <Unit name=\"" + std::string(u) + "\"/>\n";
+    xml = replace(xml, "  </UnitDefinitions>", unit_defs + "  </UnitDefinitions>");
+    xml = replace(xml, "  </ModelVariables>", vars + "  </ModelVariables>");
+    xml = replace(xml, "    </Outputs>\n", outputs + "    </Outputs>\n" +
+                                               (derivatives.empty() ? std::string()
+                                                                    : "    <Derivatives>\n" + derivatives +
+                                                                          "    </Derivatives>\n"));
+    xml = replace(xml, "    </InitialUnknowns>", initial + "    </InitialUnknowns>");
+    return xml;
 }
 
 std::vector<std::vector<std::string>> csv_rows(const std::string& text) {

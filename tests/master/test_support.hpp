@@ -1,6 +1,7 @@
 #pragma once
 // Helpers for the master tests: a sandbox (fresh TMPDIR and cwd for each run of the binary),
 // running rotorsim-master as a child process, and building (deliberately broken) zips with libzip.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,14 @@ std::string test_xml(const std::string& name);      // its modelDescription.xml 
 // An .fmu with `xml` as modelDescription.xml and the named test library as binaries/linux64/<so_as>.so.
 void write_fmu(const std::string& path, const std::string& xml, const std::string& so_from, const std::string& so_as);
 std::string replace(std::string s, const std::string& from, const std::string& to);
+
+// The Feedthrough modelDescription (its 12 variables first, indices and value references
+// unchanged) followed by `extra` variables shaped like a Modelica export: long hierarchical
+// names, descriptions on most, units, mostly locals and parameters, with state/derivative pairs,
+// calculated parameters and some outputs (aliases of Feedthrough's output x, value reference 4),
+// all listed in ModelStructure as FMI 2.0 requires. About 150 bytes per variable. The test
+// library never sees the extra variables except the output aliases it answers for.
+std::string large_model_description(std::size_t extra);
 
 // The CSV as rows of fields (simple: no quoted commas in numeric tests).
 std::vector<std::vector<std::string>> csv_rows(const std::string& text);
