@@ -6,6 +6,8 @@
 #include <string>
 
 #include <libxml/tree.h>
+#include <libxml/xmlreader.h>
+#include <libxml/xmlschemas.h>
 
 namespace rotorsim::master {
 
@@ -25,6 +27,56 @@ XmlDocPtr load_xml(const std::string& path, const std::string& display);
 // schemas are the project's own trusted files, their includes resolve next to the XSD).
 // Throws InputError "<display>: line N: schema: <message>".
 void validate_xml(xmlDoc* doc, const std::string& xsd_path, const std::string& display);
+
+// The same guarantees as load_xml + validate_xml without building the document: the file is
+// streamed through libxml2's xmlTextReader with the schema plugged into the parser, so memory is
+// bounded by the element being looked at, not by the file (a 60 MB modelDescription is ~1.5 GB as
+// a DOM). The caller walks the elements in document order and expands only small subtrees.
+// Errors keep load_xml/validate_xml's priority: finish() reads the rest of the document and throws
+// the first malformed-XML error if there is one, else the first schema violation; call it also
+// when the caller's own checks failed (see parse_model_description), so a document that is not
+// well-formed or not valid is reported as such wherever the problem is.
+class XmlStream {
+public:
+    XmlStream(const std::string& path, const std::string& xsd_path, const std::string& display);
+    ~XmlStream();
+    XmlStream(const XmlStream&) = delete;
+    XmlStream& operator=(const XmlStream&) = delete;
+
+    // Next node in document order; false at the end. Throws InputError on malformed XML.
+    bool read();
+    // The node after the current one's subtree (xmlTextReaderNext); false at the end.
+    bool skip();
+    // Advances to the first element child of the current element (true), or to its end (false).
+    bool first_child();
+    // From a child of element at depth `parent_depth` (on its start tag, or on its end tag after
+    // walking its children), to the next element sibling (true) or to the parent's end (false).
+    bool next_sibling(int parent_depth);
+    bool at_element() const;  // on a start tag
+    int depth() const;
+    // The current node; on a start tag, the element with its attributes but no children.
+    const xmlNode* node() const;
+    // The current element with its whole subtree, valid until the reader moves on.
+    const xmlNode* expand();
+    void finish();
+
+private:
+    static void on_error(void* self, xmlErrorPtr err);
+    [[noreturn]] void throw_xml_error() const;
+    struct Collect;
+    bool advance(bool skip_subtree);
+    void release();
+    xmlTextReaderPtr reader_ = nullptr;
+    xmlSchemaValidCtxtPtr vctxt_ = nullptr;
+    xmlExternalEntityLoader saved_loader_ = nullptr;
+    std::string display_, xsd_name_;
+    struct Error {
+        bool set = false;
+        int line = 0;
+        std::string message;
+    } xml_error_, schema_error_;
+    bool at_end_ = false, failed_ = false, doctype_ = false;
+};
 
 // Attribute without namespace (SSP and FMI attributes are unqualified), or nullopt-like "" flag.
 bool xml_attr(const xmlNode* node, const char* name, std::string& out);
