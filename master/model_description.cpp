@@ -5,6 +5,8 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <string_view>
+#include <unordered_set>
 
 #include <libxml/tree.h>
 
@@ -189,7 +191,22 @@ struct Parser {
     long root_line = -1;
     std::set<std::string> units;
     std::map<std::string, SimpleType> types;
-    std::set<std::string> names;
+    // Variable names seen so far, as indices into md.variables (a set of strings would hold a
+    // second copy of every name: ~100 bytes per variable).
+    struct NameHash {
+        using is_transparent = void;
+        const std::vector<ScalarVariable>* vars;
+        std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+        std::size_t operator()(std::uint32_t i) const { return (*this)((*vars)[i].name); }
+    };
+    struct NameEq {
+        using is_transparent = void;
+        const std::vector<ScalarVariable>* vars;
+        std::string_view name(std::string_view s) const { return s; }
+        std::string_view name(std::uint32_t i) const { return (*vars)[i].name; }
+        template <class A, class B> bool operator()(const A& a, const B& b) const { return name(a) == name(b); }
+    };
+    std::unordered_set<std::uint32_t, NameHash, NameEq> names{0, NameHash{&md.variables}, NameEq{&md.variables}};
     bool seen_independent = false;
     bool capabilities_checked = false;
     bool seen_cs = false, seen_ud = false, seen_td = false, seen_lc = false, seen_de = false, seen_mv = false,
@@ -262,6 +279,10 @@ void Parser::run() {
             md.default_experiment.step_size = double_attr(ctx, de, "stepSize", "DefaultExperiment");
         } else if (name == "ModelVariables" && !seen_mv) {
             seen_mv = true;
+            // Exact for any real file (an upper bound: the tag may also occur in comments), so the
+            // vector neither grows by doubling (2x the structs at the last copy) nor ends half empty.
+            md.variables.reserve(xs.tag_count());
+            names.reserve(xs.tag_count());
             const int dv = xs.depth();
             for (bool v = xs.first_child(); v; v = xs.next_sibling(dv))
                 if (str(xs.node()->name) == "ScalarVariable") scalar_variable(xs.expand());
@@ -322,7 +343,7 @@ void Parser::scalar_variable(const xmlNode* sv) {
     v.line = static_cast<int>(xmlGetLineNo(sv));
     if (!xml_attr(sv, "name", v.name) || v.name.empty()) ctx.fail(sv, "ScalarVariable", "missing name");
     const std::string element = "ScalarVariable \"" + v.name + "\"";
-    if (!names.insert(v.name).second) ctx.fail(sv, element, "duplicate variable name");
+    if (names.find(std::string_view(v.name)) != names.end()) ctx.fail(sv, element, "duplicate variable name");
     std::string vr;
     if (!xml_attr(sv, "valueReference", vr)) ctx.fail(sv, element, "missing valueReference");
     auto vr_num = parse_xs_unsigned(vr);
@@ -377,6 +398,7 @@ void Parser::scalar_variable(const xmlNode* sv) {
         seen_independent = true;
     }
     md.variables.push_back(std::move(v));
+    names.insert(static_cast<std::uint32_t>(md.variables.size() - 1));
 }
 
 void Parser::variables_done() {
@@ -500,7 +522,7 @@ void Parser::model_structure() {
 ModelDescription parse_model_description(const std::string& xml_path, const std::string& xsd_path,
                                          const std::string& display_name) {
     Ctx ctx{display_name.empty() ? xml_path : display_name};
-    XmlStream xs(xml_path, xsd_path, ctx.file);
+    XmlStream xs(xml_path, xsd_path, ctx.file, "<ScalarVariable");
     ModelDescription md;
     try {
         Parser(ctx, xs, md).run();

@@ -82,8 +82,13 @@ SystemGraph analyse_system(const std::vector<const ModelDescription*>& mds, cons
     }
     int nscc = 0;
     std::vector<int> vcomp = scc(adj, nscc);
+    // Only components of two or more nodes are loops; most variables are a component of their own
+    // (collecting those cost ~64 bytes per variable of a 400,000-variable FMU).
+    std::vector<std::size_t> scc_size(static_cast<std::size_t>(nscc), 0);
+    for (int c : vcomp) ++scc_size[static_cast<std::size_t>(c)];
     std::map<int, std::vector<std::size_t>> members;
-    for (std::size_t v = 0; v < vcomp.size(); ++v) members[vcomp[v]].push_back(v);
+    for (std::size_t v = 0; v < vcomp.size(); ++v)
+        if (scc_size[static_cast<std::size_t>(vcomp[v])] >= 2) members[vcomp[v]].push_back(v);
     auto label = [&](std::size_t node) {
         std::size_t c = static_cast<std::size_t>(std::upper_bound(base.begin(), base.end(), node) - base.begin()) - 1;
         return names[c] + "." + mds[c]->variables[node - base[c]].name;

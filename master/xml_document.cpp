@@ -73,15 +73,21 @@ xmlSchemaPtr cached_schema(const std::string& xsd_path) {
     return entry.schema;
 }
 
-// load_xml's textual DOCTYPE/ENTITY check, reading the file in chunks instead of whole.
-void refuse_declarations(const std::string& path, const std::string& display) {
+// load_xml's textual DOCTYPE/ENTITY check, reading the file in chunks instead of whole; counts
+// `count_tag` on the way (0 if null).
+std::size_t refuse_declarations(const std::string& path, const std::string& display, const char* count_tag) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(display + ": cannot open file");
     static const char* const decls[] = {"<!DOCTYPE", "<!ENTITY"};
-    long found[2] = {0, 0};     // line of the first occurrence, 0 = none
-    constexpr std::size_t keep = 8;  // a declaration split across two chunks is found in the next window
+    long found[2] = {0, 0};  // line of the first occurrence, 0 = none
+    const std::string tag = count_tag ? count_tag : "";
+    // A string split across two chunks is found in the next window, which starts with the last
+    // `keep` bytes of this one; an occurrence ending inside those was counted already.
+    const std::size_t keep = std::max<std::size_t>(8, tag.size());
+    std::size_t count = 0;
     std::vector<char> chunk(1 << 16);
     std::string window;
+    std::size_t carried = 0;
     long line = 1;  // line at the start of `window`
     bool any = false;
     while (in.read(chunk.data(), static_cast<std::streamsize>(chunk.size())) || in.gcount() > 0) {
@@ -92,15 +98,20 @@ void refuse_declarations(const std::string& path, const std::string& display) {
             if (pos != std::string::npos)
                 found[d] = line + std::count(window.begin(), window.begin() + static_cast<long>(pos), '\n');
         }
+        if (!tag.empty())
+            for (auto pos = window.find(tag); pos != std::string::npos; pos = window.find(tag, pos + 1))
+                if (pos + tag.size() > carried) ++count;
         const std::size_t drop = window.size() > keep ? window.size() - keep : 0;
         line += std::count(window.begin(), window.begin() + static_cast<long>(drop), '\n');
         window.erase(0, drop);
+        carried = window.size();
     }
     if (!any) throw InputError(display + ": empty file, expected XML");
     for (int d = 0; d < 2; ++d)
         if (found[d])
             throw InputError(display + ": line " + std::to_string(found[d]) + ": " + (decls[d] + 2) +
                              " declaration not allowed (no DTDs or entities in untrusted XML)");
+    return count;
 }
 
 }  // namespace
@@ -161,9 +172,10 @@ struct XmlStream::Collect {
     ~Collect() { xmlSetStructuredErrorFunc(nullptr, nullptr); }
 };
 
-XmlStream::XmlStream(const std::string& path, const std::string& xsd_path, const std::string& display)
+XmlStream::XmlStream(const std::string& path, const std::string& xsd_path, const std::string& display,
+                     const char* count_tag)
     : display_(display), xsd_name_(xsd_path.substr(xsd_path.find_last_of('/') + 1)) {
-    refuse_declarations(path, display);
+    tag_count_ = refuse_declarations(path, display, count_tag);
     xmlSchemaPtr schema = xsd_path.empty() ? nullptr : cached_schema(xsd_path);
     saved_loader_ = xmlGetExternalEntityLoader();
     xmlSetExternalEntityLoader(refuse_external);

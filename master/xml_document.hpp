@@ -38,7 +38,11 @@ void validate_xml(xmlDoc* doc, const std::string& xsd_path, const std::string& d
 // well-formed or not valid is reported as such wherever the problem is.
 class XmlStream {
 public:
-    XmlStream(const std::string& path, const std::string& xsd_path, const std::string& display);
+    // `count_tag` (e.g. "<ScalarVariable"): count its occurrences in the text while the file is
+    // scanned for declarations anyway, an upper bound for reserving (it may also occur in comments).
+    XmlStream(const std::string& path, const std::string& xsd_path, const std::string& display,
+              const char* count_tag = nullptr);
+    std::size_t tag_count() const { return tag_count_; }
     ~XmlStream();
     XmlStream(const XmlStream&) = delete;
     XmlStream& operator=(const XmlStream&) = delete;
@@ -75,6 +79,7 @@ private:
         int line = 0;
         std::string message;
     } xml_error_, schema_error_;
+    std::size_t tag_count_ = 0;
     bool at_end_ = false, failed_ = false, doctype_ = false;
 };
 
