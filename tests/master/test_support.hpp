@@ -18,6 +18,7 @@ struct Sandbox {
 struct RunOutput {
     int code = -1;
     std::string out, err;
+    long max_rss_kb = 0;  // the child's peak resident set size (wait4's ru_maxrss)
 };
 
 // Runs the built rotorsim-master with `args`, cwd = sb.cwd and TMPDIR = sb.tmp.
