@@ -19,6 +19,7 @@ public:
 struct ScalarVariable {
     std::string name;
     std::uint32_t value_reference = 0;
+    int line = 0;  // source line of the <ScalarVariable>, for messages
     std::string description;
     std::string type;         // "Real", "Integer", "Boolean", "String", "Enumeration"
     std::string causality;    // effective value (default "local")
@@ -29,7 +30,6 @@ struct ScalarVariable {
     std::string display_unit;  // Real only
     std::string declared_type;
     std::optional<std::size_t> derivative;  // 1-based index of the state this is the derivative of
-    int line = 0;  // source line of the <ScalarVariable>, for messages
 };
 
 struct CoSimulationCapabilities {

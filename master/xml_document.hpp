@@ -30,8 +30,9 @@ void validate_xml(xmlDoc* doc, const std::string& xsd_path, const std::string& d
 
 // The same guarantees as load_xml + validate_xml without building the document: the file is
 // streamed through libxml2's xmlTextReader with the schema plugged into the parser, so memory is
-// bounded by the element being looked at, not by the file (a 60 MB modelDescription is ~1.5 GB as
-// a DOM). The caller walks the elements in document order and expands only small subtrees.
+// bounded by the element being looked at, not by the file (the DOM of a 69 MB modelDescription
+// with 400,000 variables is ~600 MB). The caller walks the elements in document order and expands
+// only small subtrees.
 // Errors keep load_xml/validate_xml's priority: finish() reads the rest of the document and throws
 // the first malformed-XML error if there is one, else the first schema violation; call it also
 // when the caller's own checks failed (see parse_model_description), so a document that is not

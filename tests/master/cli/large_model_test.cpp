@@ -4,17 +4,16 @@
 
 #include <malloc.h>
 
-
 #include "../test_support.hpp"
 
 using namespace master_test;
 
 namespace {
 
-// Measured in Release on the 400,000-variable file of master_make_large_fmu (69 MB of XML), peak
-// RSS above the small Feedthrough run: with the libxml2 DOM 2.3-2.6 kB per variable (946 MB in
-// all), streaming 480 bytes (202 MB), of which 352 are the ScalarVariable struct itself. 1000
-// bytes is about twice the streaming figure and well under the ~1.5 kB the DOM alone costs.
+// Peak RSS per variable above the plain Feedthrough run, measured in Release with
+// master_make_large_fmu: with the libxml2 DOM 2.6 kB at 100,000 variables and 2.3 kB at 400,000
+// (946 MB); streamed ~490 bytes at both (199 MB at 400,000), 352 of them the ScalarVariable struct.
+// 1000 bytes is twice the streamed figure and under the ~1.5 kB per variable of the DOM alone.
 constexpr long kMaxBytesPerVariable = 1000;
 constexpr std::size_t kExtraVariables = 100000;  // 17 MB of XML; the run takes ~0.5 s in Release
 
