@@ -53,6 +53,7 @@ set(MASTER_TEST_DEFS
 add_executable(master_unit_tests
   unit/lexical_test.cpp
   unit/model_description_test.cpp
+  unit/model_description_stream_test.cpp
   unit/zip_extract_test.cpp
   unit/csv_test.cpp
   unit/system_graph_test.cpp
