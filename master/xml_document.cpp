@@ -165,8 +165,9 @@ void validate_xml(xmlDoc* doc, const std::string& xsd_path, const std::string& d
     }
 }
 
-// Parser errors reach libxml2's global structured handler (the reader's own relay does not survive
-// the schema's SAX plug); the schema validator reports to its context's handler, set above.
+// Parser errors are collected through libxml2's global structured handler, as in load_xml (with
+// xmlTextReaderSetStructuredErrorHandler they did not arrive once the schema was plugged in,
+// libxml2 2.9.14); the schema validator reports to its own context's handler (constructor).
 struct XmlStream::Collect {
     explicit Collect(XmlStream* s) { xmlSetStructuredErrorFunc(s, XmlStream::on_error); }
     ~Collect() { xmlSetStructuredErrorFunc(nullptr, nullptr); }
