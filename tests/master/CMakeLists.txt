@@ -53,6 +53,7 @@ set(MASTER_TEST_DEFS
 add_executable(master_unit_tests
   unit/lexical_test.cpp
   unit/model_description_test.cpp
+  unit/model_description_stream_test.cpp
   unit/zip_extract_test.cpp
   unit/csv_test.cpp
   unit/system_graph_test.cpp
@@ -69,8 +70,16 @@ add_executable(master_cli_tests
   cli/ssp_test.cpp
   cli/compare_test.cpp
   cli/robustness_test.cpp
+  cli/large_model_test.cpp
   test_support.cpp)
 target_link_libraries(master_cli_tests PRIVATE rotorsim_master_core PkgConfig::LIBZIP fmt::fmt GTest::gtest_main)
-target_compile_definitions(master_cli_tests PRIVATE ${MASTER_TEST_DEFS})
+# The large-model test skips its memory bound under the sanitizers (their RSS says nothing).
+target_compile_definitions(master_cli_tests PRIVATE ${MASTER_TEST_DEFS} ROTORSIM_SANITIZED=$<BOOL:${ROTORSIM_SANITIZE}>)
 add_dependencies(master_cli_tests rotorsim-master master_test_fmus)
 gtest_discover_tests(master_cli_tests TEST_PREFIX "master.cli." DISCOVERY_TIMEOUT 60)
+
+# ---- measuring tool: an FMU with a large modelDescription (not a test) ---------------------
+add_executable(master_make_large_fmu tools/make_large_fmu.cpp test_support.cpp)
+target_link_libraries(master_make_large_fmu PRIVATE PkgConfig::LIBZIP)
+target_compile_definitions(master_make_large_fmu PRIVATE ${MASTER_TEST_DEFS})
+add_dependencies(master_make_large_fmu master_test_fmus)
