@@ -16,6 +16,9 @@ add_library(rotorsim_master_core STATIC
   zip_extract.cpp
   fmu_loader.cpp
   fmu_instance.cpp
+  direct_calls.cpp
+  worker_calls.cpp
+  fmu_worker.cpp
   ssp_reader.cpp
   scenario.cpp
   system_graph.cpp

@@ -43,7 +43,8 @@ struct RunArgs {
     std::optional<double> start, stop, step;
     std::vector<std::string> sets, records;
     double rtol = 1e-6, atol = 1e-9;
-    bool log = false, no_progress = false, refuse_loops = false;
+    bool log = false, no_progress = false, refuse_loops = false, isolate = false;
+    std::optional<double> step_timeout;
 };
 
 int do_run(const RunArgs& a) {
@@ -53,6 +54,10 @@ int do_run(const RunArgs& a) {
     if (ends_with(a.file, ".fmu")) s = load_fmu_scenario(a.file, tmp);
     else if (ends_with(a.file, ".ssd") || ends_with(a.file, ".ssp")) s = load_ssp_scenario(a.file, tmp);
     else throw InputError(a.file + ": unknown file type (expected .fmu, .ssd or .ssp)");
+    // In-process the libraries load now, so a broken binary is reported before any output
+    // exists; with --isolate only the workers load them.
+    if (!a.isolate)
+        for (const auto& f : s.fmus) f->load_library();
     for (const auto& x : a.sets) add_set_option(s, x);
     for (const auto& x : a.records) add_record_option(s, x);
 
@@ -68,6 +73,8 @@ int do_run(const RunArgs& a) {
     opt.log_debug = a.log;
     opt.progress = !a.no_progress && isatty(STDERR_FILENO);
     opt.refuse_loops = a.refuse_loops;
+    opt.isolate = a.isolate;
+    opt.step_timeout = a.step_timeout;
     opt.interrupted = &g_interrupted;
     step_count(opt.start, opt.stop, opt.step, s.file);  // refuse a bad grid before creating the output
 
@@ -127,6 +134,10 @@ int run_cli(int argc, char** argv) {
     run->add_option("--atol", ra.atol, "absolute tolerance for --expect (default 1e-9)");
     run->add_flag("--refuse-loops", ra.refuse_loops, "fail on an algebraic loop instead of running it with a delay");
     run->add_flag("--no-progress", ra.no_progress, "no progress line on stderr");
+    run->add_flag("--isolate", ra.isolate, "run each FMU instance in a worker process of its own (crash containment)");
+    run->add_option("--step-timeout", ra.step_timeout,
+                    "with --isolate: kill the worker and fail if one FMI call takes longer than SECONDS")
+        ->check(CLI::PositiveNumber);
 
     std::string result, reference;
     double rtol = 1e-6, atol = 1e-9;

@@ -204,7 +204,8 @@ RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out) {
 
     // Instantiate -> start values -> SetupExperiment -> EnterInitializationMode -> inputs and
     // exchange -> ExitInitializationMode (fmi2-cs-facts.md section 12).
-    for (std::size_t c = 0; c < nc; ++c) comps[c].inst = std::make_unique<Instance>(*s.fmus[c], s.names[c], opt.log_debug);
+    for (std::size_t c = 0; c < nc; ++c)
+        comps[c].inst = make_instance(*s.fmus[c], s.names[c], {opt.log_debug, opt.isolate, opt.step_timeout, opt.interrupted});
     for (const auto& a : s.assignments)
         if (s.var(a.target).causality != "input") set_value(*comps[a.target.comp].inst, s.var(a.target), a.value);
     for (std::size_t c = 0; c < nc; ++c) {

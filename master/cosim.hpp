@@ -4,6 +4,7 @@
 // grid t_i = t0 + i*h (never accumulated, so no drift), Gauss-Seidel or Jacobi.
 #include <atomic>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "master/csv_writer.hpp"
@@ -19,6 +20,8 @@ struct RunOptions {
     bool log_debug = false;  // --log: loggingOn and all categories
     bool progress = false;   // progress line on stderr
     bool refuse_loops = false;
+    bool isolate = false;                 // --isolate: every instance in a worker process of its own
+    std::optional<double> step_timeout;  // --step-timeout seconds per FMI call (used by --isolate)
     const std::atomic<bool>* interrupted = nullptr;  // set from a signal handler: stop cleanly
 };
 

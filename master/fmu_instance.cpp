@@ -1,30 +1,13 @@
 #include "master/fmu_instance.hpp"
 
-#include <cstdarg>
 #include <cstdio>
-#include <cstdlib>
 
 #include <fmt/format.h>
 
+#include "master/direct_calls.hpp"
+#include "master/worker_calls.hpp"
+
 namespace rotorsim::master {
-namespace {
-
-// FMUs call this printf-style; the strings are only valid during the call, so print at once.
-void fmu_logger(fmi2ComponentEnvironment, fmi2String instance, fmi2Status status, fmi2String category,
-                fmi2String message, ...) {
-    char buf[4096];
-    va_list ap;
-    va_start(ap, message);
-    std::vsnprintf(buf, sizeof buf, message ? message : "", ap);
-    va_end(ap);
-    std::fprintf(stderr, "[%s] %s%s%s: %s\n", instance ? instance : "?", status_name(status),
-                 category ? " " : "", category ? category : "", buf);
-}
-
-void* fmu_calloc(size_t n, size_t size) { return std::calloc(n, size); }
-void fmu_free(void* p) { std::free(p); }
-
-}  // namespace
 
 const char* status_name(fmi2Status s) {
     switch (s) {
@@ -36,35 +19,6 @@ const char* status_name(fmi2Status s) {
     case fmi2Pending: return "fmi2Pending";
     }
     return "invalid status";
-}
-
-Instance::Instance(const Fmu& fmu, const std::string& name, bool log_debug)
-    : fmu_(fmu), api_(fmu.api()), name_(name) {
-    // The standard only guarantees the struct during fmi2Instantiate; a static one is safe
-    // for FMUs that (wrongly) keep the pointer.
-    static const fmi2CallbackFunctions callbacks{fmu_logger, fmu_calloc, fmu_free, nullptr, nullptr};
-    c_ = api_.Instantiate(name_.c_str(), fmi2CoSimulation, fmu.md().guid.c_str(), fmu.resource_uri().c_str(),
-                          &callbacks, fmi2False, log_debug ? fmi2True : fmi2False);
-    if (!c_) {
-        state_ = InstanceState::Fatal;  // nothing to free
-        throw SimulationError(fmt::format("{}: instance \"{}\": fmi2Instantiate failed (returned NULL; GUID {})",
-                                          fmu.display(), name_, fmu.md().guid));
-    }
-    if (log_debug) check(api_.SetDebugLogging(c_, fmi2True, 0, nullptr), "fmi2SetDebugLogging");
-}
-
-Instance::~Instance() {
-    if (!c_) return;
-    // Terminate is allowed only from stepComplete/stepFailed; FreeInstance from anything but fatal.
-    if (state_ == InstanceState::StepComplete || state_ == InstanceState::StepFailed) {
-        try {
-            terminate();
-        } catch (const std::exception& e) {
-            std::fprintf(stderr, "rotorsim-master: %s\n", e.what());
-        }
-    }
-    if (state_ != InstanceState::Fatal) api_.FreeInstance(c_);
-    c_ = nullptr;
 }
 
 void Instance::fail(const std::string& call, const std::string& what) {
@@ -92,82 +46,123 @@ void Instance::report(fmi2Status s, const std::string& call) {
     fail(call, fmt::format("returned an invalid status {}", static_cast<int>(s)));
 }
 
-void Instance::setup_experiment(double start, std::optional<double> stop, std::optional<double> tolerance) {
-    check(api_.SetupExperiment(c_, tolerance ? fmi2True : fmi2False, tolerance.value_or(0.0), start,
-                               stop ? fmi2True : fmi2False, stop.value_or(0.0)),
-          "fmi2SetupExperiment");
-    last_time_ = start;
-}
+namespace {
 
-void Instance::enter_initialization() {
-    check(api_.EnterInitializationMode(c_), "fmi2EnterInitializationMode");
-    state_ = InstanceState::InitializationMode;
-}
-
-void Instance::exit_initialization() {
-    check(api_.ExitInitializationMode(c_), "fmi2ExitInitializationMode");
-    state_ = InstanceState::StepComplete;
-}
-
-StepOutcome Instance::do_step(double t, double h) {
-    fmi2Status s = api_.DoStep(c_, t, h, fmi2True);
-    if (s == fmi2OK || s == fmi2Warning) {  // the hot path: no message formatting
-        last_time_ = t + h;
-        return StepOutcome::Ok;
-    }
-    const std::string call = fmt::format("fmi2DoStep(t={}, h={})", t, h);
-    if (s == fmi2Discard) {
-        state_ = InstanceState::StepFailed;
-        fmi2Boolean terminated = fmi2False;
-        fmi2Status q = api_.GetBooleanStatus(c_, fmi2Terminated, &terminated);
-        if ((q == fmi2OK || q == fmi2Warning) && terminated) {
-            fmi2Real lst = t;
-            fmi2Status r = api_.GetRealStatus(c_, fmi2LastSuccessfulTime, &lst);
-            last_time_ = (r == fmi2OK || r == fmi2Warning) ? lst : t;
-            return StepOutcome::Terminated;
+// The FMI 2.0 co-simulation state machine, written once over `Calls`: DirectCalls (the library
+// in this process) or WorkerCalls (the library in a worker process). The class is final and
+// Calls' methods are not virtual, so in-process the loop's one virtual call reaches the FMU's
+// function pointer directly, as cheap as before the interface existed.
+template <class Calls>
+class InstanceImpl final : public Instance {
+public:
+    template <class... Args>
+    InstanceImpl(const Fmu& fmu, const std::string& name, bool log_debug, Args&&... calls_args)
+        : Instance(fmu, name), calls_(std::forward<Args>(calls_args)...) {
+        if (!calls_.instantiate(name_, fmu.md().guid, fmu.resource_uri(), log_debug)) {
+            state_ = InstanceState::Fatal;  // nothing to free
+            throw SimulationError(fmt::format("{}: instance \"{}\": fmi2Instantiate failed (returned NULL; GUID {})",
+                                              fmu.display(), name_, fmu.md().guid));
         }
-        // Redoing the step needs a smaller step and a saved state; with a fixed communication
-        // grid there is nothing correct to do but stop.
-        fail(call, "returned fmi2Discard without fmi2Terminated (fixed-step master cannot retry the step)");
+        if (log_debug) check(calls_.set_debug_logging_all(true), "fmi2SetDebugLogging");
     }
-    report(s, call);
-}
 
-void Instance::terminate() {
-    check(api_.Terminate(c_), "fmi2Terminate");
-    state_ = InstanceState::Terminated;
-}
+    ~InstanceImpl() override {
+        if (!calls_.alive()) return;
+        // Terminate is allowed only from stepComplete/stepFailed; FreeInstance from anything but fatal.
+        try {
+            if (state_ == InstanceState::StepComplete || state_ == InstanceState::StepFailed) terminate();
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "rotorsim-master: %s\n", e.what());
+        }
+        try {
+            // alive() again: an isolated terminate that timed out has killed the worker.
+            if (state_ != InstanceState::Fatal && calls_.alive()) calls_.free_instance();
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "rotorsim-master: %s\n", e.what());
+        }
+    }
 
-void Instance::get_real(const fmi2ValueReference* vr, std::size_t n, double* out) {
-    if (n) check(api_.GetReal(c_, vr, n, out), "fmi2GetReal");
-}
-void Instance::get_integer(const fmi2ValueReference* vr, std::size_t n, int* out) {
-    if (n) check(api_.GetInteger(c_, vr, n, out), "fmi2GetInteger");
-}
-void Instance::get_boolean(const fmi2ValueReference* vr, std::size_t n, int* out) {
-    if (n) check(api_.GetBoolean(c_, vr, n, out), "fmi2GetBoolean");
-}
-void Instance::get_string(const fmi2ValueReference* vr, std::size_t n, std::string* out) {
-    if (!n) return;
-    cstr_.assign(n, nullptr);
-    check(api_.GetString(c_, vr, n, cstr_.data()), "fmi2GetString");
-    // The FMU owns these strings only until its next call: copy now.
-    for (std::size_t i = 0; i < n; ++i) out[i] = cstr_[i] ? cstr_[i] : "";
-}
-void Instance::set_real(const fmi2ValueReference* vr, std::size_t n, const double* v) {
-    if (n) check(api_.SetReal(c_, vr, n, v), "fmi2SetReal");
-}
-void Instance::set_integer(const fmi2ValueReference* vr, std::size_t n, const int* v) {
-    if (n) check(api_.SetInteger(c_, vr, n, v), "fmi2SetInteger");
-}
-void Instance::set_boolean(const fmi2ValueReference* vr, std::size_t n, const int* v) {
-    if (n) check(api_.SetBoolean(c_, vr, n, v), "fmi2SetBoolean");
-}
-void Instance::set_string(const fmi2ValueReference* vr, std::size_t n, const std::string* v) {
-    if (!n) return;
-    cstr_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) cstr_[i] = v[i].c_str();
-    check(api_.SetString(c_, vr, n, cstr_.data()), "fmi2SetString");
-}
+    void setup_experiment(double start, std::optional<double> stop, std::optional<double> tolerance) override {
+        check(calls_.setup_experiment(tolerance.has_value(), tolerance.value_or(0.0), start, stop.has_value(),
+                                      stop.value_or(0.0)),
+              "fmi2SetupExperiment");
+        last_time_ = start;
+    }
 
+    void enter_initialization() override {
+        check(calls_.enter_initialization_mode(), "fmi2EnterInitializationMode");
+        state_ = InstanceState::InitializationMode;
+    }
+
+    void exit_initialization() override {
+        check(calls_.exit_initialization_mode(), "fmi2ExitInitializationMode");
+        state_ = InstanceState::StepComplete;
+    }
+
+    StepOutcome do_step(double t, double h) override {
+        fmi2Status s = calls_.do_step(t, h);
+        if (s == fmi2OK || s == fmi2Warning) {  // the hot path: no message formatting
+            last_time_ = t + h;
+            return StepOutcome::Ok;
+        }
+        const std::string call = fmt::format("fmi2DoStep(t={}, h={})", t, h);
+        if (s == fmi2Discard) {
+            state_ = InstanceState::StepFailed;
+            fmi2Boolean terminated = fmi2False;
+            fmi2Status q = calls_.get_boolean_status(fmi2Terminated, &terminated);
+            if ((q == fmi2OK || q == fmi2Warning) && terminated) {
+                fmi2Real lst = t;
+                fmi2Status r = calls_.get_real_status(fmi2LastSuccessfulTime, &lst);
+                last_time_ = (r == fmi2OK || r == fmi2Warning) ? lst : t;
+                return StepOutcome::Terminated;
+            }
+            // Redoing the step needs a smaller step and a saved state; with a fixed communication
+            // grid there is nothing correct to do but stop.
+            fail(call, "returned fmi2Discard without fmi2Terminated (fixed-step master cannot retry the step)");
+        }
+        report(s, call);
+    }
+
+    void terminate() override {
+        check(calls_.terminate(), "fmi2Terminate");
+        state_ = InstanceState::Terminated;
+    }
+
+    void get_real(const fmi2ValueReference* vr, std::size_t n, double* out) override {
+        if (n) check(calls_.get_real(vr, n, out), "fmi2GetReal");
+    }
+    void get_integer(const fmi2ValueReference* vr, std::size_t n, int* out) override {
+        if (n) check(calls_.get_integer(vr, n, out), "fmi2GetInteger");
+    }
+    void get_boolean(const fmi2ValueReference* vr, std::size_t n, int* out) override {
+        if (n) check(calls_.get_boolean(vr, n, out), "fmi2GetBoolean");
+    }
+    void get_string(const fmi2ValueReference* vr, std::size_t n, std::string* out) override {
+        if (n) check(calls_.get_string(vr, n, out), "fmi2GetString");
+    }
+    void set_real(const fmi2ValueReference* vr, std::size_t n, const double* v) override {
+        if (n) check(calls_.set_real(vr, n, v), "fmi2SetReal");
+    }
+    void set_integer(const fmi2ValueReference* vr, std::size_t n, const int* v) override {
+        if (n) check(calls_.set_integer(vr, n, v), "fmi2SetInteger");
+    }
+    void set_boolean(const fmi2ValueReference* vr, std::size_t n, const int* v) override {
+        if (n) check(calls_.set_boolean(vr, n, v), "fmi2SetBoolean");
+    }
+    void set_string(const fmi2ValueReference* vr, std::size_t n, const std::string* v) override {
+        if (n) check(calls_.set_string(vr, n, v), "fmi2SetString");
+    }
+
+private:
+    Calls calls_;
+};
+
+}  // namespace
+
+std::unique_ptr<Instance> make_instance(const Fmu& fmu, const std::string& name, const InstanceOptions& opt) {
+    if (opt.isolate)
+        return std::make_unique<InstanceImpl<WorkerCalls>>(fmu, name, opt.log_debug, fmu, name,
+                                                           WorkerOptions{opt.step_timeout, opt.interrupted});
+    return std::make_unique<InstanceImpl<DirectCalls>>(fmu, name, opt.log_debug, fmu.api());
+}
 }  // namespace rotorsim::master

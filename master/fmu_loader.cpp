@@ -101,6 +101,21 @@ Fmu::Fmu(const std::string& fmu_path, const std::string& work_dir, const std::st
                          "\"; found " + have + ")");
     }
 
+    so_path_ = so;
+    so_entry_ = "binaries/linux64/" + id + ".so";
+
+    std::string res = dir_ + "/resources";
+    resource_uri_ = file_uri(res);
+}
+
+Fmu::~Fmu() = default;
+
+void Fmu::load_library() const {
+    if (!lib_) lib_ = std::make_unique<Fmi2Library>(so_path_, display_, so_entry_);
+}
+
+Fmi2Library::Fmi2Library(const std::string& so, const std::string& display, const std::string& entry) {
+    const std::string where = display + ": " + entry;
     // RTLD_LOCAL keeps two FMUs' symbols from interposing each other; RTLD_NOW surfaces a
     // missing dependency here, with a message, instead of as a crash in the middle of a step.
     dlerror();
@@ -110,14 +125,14 @@ Fmu::Fmu(const std::string& fmu_path, const std::string& work_dir, const std::st
         std::string why = e ? e : "unknown error";
         // dlerror names the temporary path; the archive entry is what the user can act on.
         auto pos = why.find(so);
-        if (pos != std::string::npos) why.replace(pos, so.size(), "binaries/linux64/" + id + ".so");
-        throw InputError(display_ + ": binaries/linux64/" + id + ".so: cannot load: " + why);
+        if (pos != std::string::npos) why.replace(pos, so.size(), entry);
+        throw InputError(where + ": cannot load: " + why);
     }
     auto resolve = [&](auto& slot, const char* name) {
         dlerror();
         void* sym = dlsym(handle_, name);
         if (!sym)
-            throw InputError(display_ + ": binaries/linux64/" + id + ".so: missing function " + name +
+            throw InputError(where + ": missing function " + name +
                              " (an FMI 2.0 co-simulation FMU must export all 34)");
         slot = reinterpret_cast<std::remove_reference_t<decltype(slot)>>(sym);
     };
@@ -160,23 +175,20 @@ Fmu::Fmu(const std::string& fmu_path, const std::string& work_dir, const std::st
 #undef ROTORSIM_RESOLVE
         const char* version = api_.GetVersion();
         if (!version || std::strcmp(version, "2.0") != 0)
-            throw InputError(display_ + ": binaries/linux64/" + id + ".so: fmi2GetVersion() returned \"" +
+            throw InputError(where + ": fmi2GetVersion() returned \"" +
                              (version ? version : "(null)") + "\", expected \"2.0\"");
         const char* platform = api_.GetTypesPlatform();
         if (!platform || std::strcmp(platform, "default") != 0)
-            throw InputError(display_ + ": binaries/linux64/" + id + ".so: fmi2GetTypesPlatform() returned \"" +
+            throw InputError(where + ": fmi2GetTypesPlatform() returned \"" +
                              (platform ? platform : "(null)") + "\", expected \"default\"");
     } catch (...) {
         dlclose(handle_);
         handle_ = nullptr;
         throw;
     }
-
-    std::string res = dir_ + "/resources";
-    resource_uri_ = file_uri(res);
 }
 
-Fmu::~Fmu() {
+Fmi2Library::~Fmi2Library() {
     if (handle_) dlclose(handle_);
 }
 
