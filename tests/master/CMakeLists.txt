@@ -32,6 +32,9 @@ endfunction()
 master_test_fmu(Feedthrough TEST_FMU_FEEDTHROUGH "{8c4e810f-3df3-4a00-8276-176fa3c9f000}")
 master_test_fmu(Stairs TEST_FMU_STAIRS "{8c4e810f-3df3-4a00-8276-176fa3c9f001}")
 master_test_fmu(Failing TEST_FMU_FAILING "{8c4e810f-3df3-4a00-8276-176fa3c9f002}")
+# Misbehaving beyond any status: a null dereference / an endless loop in fmi2DoStep (--isolate tests).
+master_test_fmu(Crashing TEST_FMU_CRASHING "{8c4e810f-3df3-4a00-8276-176fa3c9f003}")
+master_test_fmu(Hanging TEST_FMU_HANGING "{8c4e810f-3df3-4a00-8276-176fa3c9f004}")
 # Feedthrough without fmi2CancelStep: the negative tests package it to check symbol resolution.
 add_library(NoCancelStep MODULE fmus/test_fmu.c)
 target_compile_definitions(NoCancelStep PRIVATE TEST_FMU_FEEDTHROUGH TEST_FMU_OMIT_CANCELSTEP
@@ -68,6 +71,7 @@ add_executable(master_cli_tests
   cli/negative_test.cpp
   cli/ssp_test.cpp
   cli/compare_test.cpp
+  cli/isolate_test.cpp
   test_support.cpp)
 target_link_libraries(master_cli_tests PRIVATE rotorsim_master_core PkgConfig::LIBZIP fmt::fmt GTest::gtest_main)
 target_compile_definitions(master_cli_tests PRIVATE ${MASTER_TEST_DEFS})

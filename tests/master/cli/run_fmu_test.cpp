@@ -116,7 +116,7 @@ TEST(RunFmu, LogOptionEnablesDebugLoggingAndPassesAFileUriToResources) {
 }
 
 TEST(RunFmu, TestFmusExportExactlyThe34Functions) {
-    for (const char* name : {"Feedthrough", "Stairs", "Failing"}) {
+    for (const char* name : {"Feedthrough", "Stairs", "Failing", "Crashing", "Hanging"}) {
         std::string cmd = "nm -D --defined-only " + test_so(name) + " | awk '$2 == \"T\" {print $3}' | sort";
         FILE* p = popen(cmd.c_str(), "r");
         ASSERT_NE(p, nullptr);

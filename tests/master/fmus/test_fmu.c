@@ -1,10 +1,12 @@
 /* Small FMI 2.0 co-simulation FMUs for the master's tests, written directly against the fmi2
  * headers (not the project's export layer) so that the master is tested on FMUs of a shape it
- * was not written alongside. One source, three models chosen at compile time:
+ * was not written alongside. One source, five models chosen at compile time:
  *   TEST_FMU_FEEDTHROUGH  Real/Integer/Boolean/String inputs fed straight to outputs, plus a
  *                         closed-form "integrator" x = x0 + k*(t - t0) with no feedthrough
  *   TEST_FMU_STAIRS       counter output; returns fmi2Discard + fmi2Terminated at t = stop_at
  *   TEST_FMU_FAILING      y = t; returns fmi2Error from the step that would pass fail_at
+ *   TEST_FMU_CRASHING     y = t; dereferences a null pointer in the step that would pass crash_at
+ *   TEST_FMU_HANGING      y = t; loops forever in the step that would pass hang_at
  * Every instance owns its data (no globals), so two components may share one FMU. */
 #include <math.h>
 #include <stdarg.h>
@@ -50,8 +52,18 @@ enum { R_Y = 0, R_FAIL_AT = 1, NR = 2 };
 enum { NI = 0 };
 enum { NB = 0 };
 enum { NS = 0 };
+#elif defined(TEST_FMU_CRASHING)
+enum { R_Y = 0, R_CRASH_AT = 1, NR = 2 };
+enum { NI = 0 };
+enum { NB = 0 };
+enum { NS = 0 };
+#elif defined(TEST_FMU_HANGING)
+enum { R_Y = 0, R_HANG_AT = 1, NR = 2 };
+enum { NI = 0 };
+enum { NB = 0 };
+enum { NS = 0 };
 #else
-#error "define one of TEST_FMU_FEEDTHROUGH, TEST_FMU_STAIRS, TEST_FMU_FAILING"
+#error "define one of TEST_FMU_FEEDTHROUGH, TEST_FMU_STAIRS, TEST_FMU_FAILING, TEST_FMU_CRASHING, TEST_FMU_HANGING"
 #endif
 
 static void logf_(Inst* c, fmi2Status st, const char* cat, const char* fmt, ...) {
@@ -74,7 +86,7 @@ static void compute(Inst* c) {
     snprintf(c->s[S_TAG], sizeof c->s[S_TAG], "%.200s@%d", c->s[S_LABEL], c->i[I_N]);
 #elif defined(TEST_FMU_STAIRS)
     c->i[I_COUNTER] = (int)floor(c->time + 1e-9);
-#elif defined(TEST_FMU_FAILING)
+#elif defined(TEST_FMU_FAILING) || defined(TEST_FMU_CRASHING) || defined(TEST_FMU_HANGING)
     c->r[R_Y] = c->time;
 #endif
 }
@@ -116,6 +128,10 @@ fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, f
     c->r[R_STOP_AT] = 0.55;
 #elif defined(TEST_FMU_FAILING)
     c->r[R_FAIL_AT] = 0.5;
+#elif defined(TEST_FMU_CRASHING)
+    c->r[R_CRASH_AT] = 0.5;
+#elif defined(TEST_FMU_HANGING)
+    c->r[R_HANG_AT] = 0.5;
 #endif
     if (c->logging) logf_(c, fmi2OK, "logAll", "instantiated with resources %s", resources);
     return c;
@@ -291,6 +307,18 @@ fmi2Status fmi2DoStep(fmi2Component cc, fmi2Real t, fmi2Real h, fmi2Boolean noSe
         logf_(c, fmi2Error, "logStatusError", "deliberate failure in the step from t=%g", t);
         c->state = S_ERROR;
         return fmi2Error;
+    }
+#elif defined(TEST_FMU_CRASHING)
+    if (t + h > c->r[R_CRASH_AT] + 1e-12) {
+        /* Volatile pointer to volatile: the compiler can neither prove it null nor drop the load. */
+        volatile int* volatile nowhere = NULL;
+        c->r[R_Y] = *nowhere;
+    }
+#elif defined(TEST_FMU_HANGING)
+    if (t + h > c->r[R_HANG_AT] + 1e-12) {
+        /* A volatile counter: an empty side-effect-free loop could be assumed to terminate. */
+        volatile unsigned long spin = 0;
+        for (;;) ++spin;
     }
 #endif
     c->time = t + h;
