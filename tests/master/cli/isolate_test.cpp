@@ -47,11 +47,51 @@ struct Timed {
     double seconds = 0;
 };
 
+// Starts the master without waiting for it (run_master waits); stdout/stderr to files.
+pid_t spawn_master(const Sandbox& sb, const std::vector<std::string>& args) {
+    pid_t pid = fork();
+    if (pid == 0) {
+        if (chdir(sb.cwd.c_str()) != 0) _exit(126);
+        setenv("TMPDIR", sb.tmp.c_str(), 1);
+        int o = open((sb.root + "/stdout.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+        int e = open((sb.root + "/stderr.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+        dup2(o, 1);
+        dup2(e, 2);
+        std::vector<std::string> copy = args;
+        std::string exe = ROTORSIM_MASTER_EXE;
+        std::vector<char*> argv{exe.data()};
+        for (auto& a : copy) argv.push_back(a.data());
+        argv.push_back(nullptr);
+        execv(exe.c_str(), argv.data());
+        _exit(127);
+    }
+    return pid;
+}
+
+// Waits for the master, killing it after `limit` seconds so a regression fails instead of
+// hanging the test run; -1 if it had to be killed.
+int wait_bounded(pid_t pid, double limit) {
+    const auto deadline = Clock::now() + std::chrono::duration<double>(limit);
+    int status = 0;
+    while (waitpid(pid, &status, WNOHANG) == 0) {
+        if (Clock::now() > deadline) {
+            kill(pid, SIGKILL);
+            waitpid(pid, &status, 0);
+            return -1;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// Runs the master like run_master, timed, and killed (code -1) after 10 s.
 Timed timed_run(const Sandbox& sb, const std::vector<std::string>& args) {
     auto t0 = Clock::now();
     Timed t;
-    t.r = run_master(sb, args);
+    t.r.code = wait_bounded(spawn_master(sb, args), 10.0);
     t.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    t.r.out = read_text(sb.root + "/stdout.txt");
+    t.r.err = read_text(sb.root + "/stderr.txt");
     return t;
 }
 
@@ -243,27 +283,6 @@ TEST(Isolate, StepTimeoutParsesWithoutIsolateAndRefusesNonPositiveValues) {
     }
 }
 
-// Starts the master without waiting for it (run_master waits); stdout/stderr to files.
-pid_t spawn_master(const Sandbox& sb, const std::vector<std::string>& args) {
-    pid_t pid = fork();
-    if (pid == 0) {
-        if (chdir(sb.cwd.c_str()) != 0) _exit(126);
-        setenv("TMPDIR", sb.tmp.c_str(), 1);
-        int o = open((sb.root + "/stdout.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-        int e = open((sb.root + "/stderr.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-        dup2(o, 1);
-        dup2(e, 2);
-        std::vector<std::string> copy = args;
-        std::string exe = ROTORSIM_MASTER_EXE;
-        std::vector<char*> argv{exe.data()};
-        for (auto& a : copy) argv.push_back(a.data());
-        argv.push_back(nullptr);
-        execv(exe.c_str(), argv.data());
-        _exit(127);
-    }
-    return pid;
-}
-
 // Waits (up to 10 s) until the master and its worker both run.
 bool wait_for_worker(const Sandbox& sb) {
     for (int i = 0; i < 1000; ++i) {
@@ -280,10 +299,7 @@ TEST(Isolate, SigtermDuringAHangingCallEndsTheRunCleanly) {
     ASSERT_TRUE(wait_for_worker(sb));
     std::this_thread::sleep_for(std::chrono::milliseconds(300));  // into the hanging fmi2DoStep
     kill(pid, SIGTERM);
-    int status = 0;
-    ASSERT_EQ(waitpid(pid, &status, 0), pid);
-    ASSERT_TRUE(WIFEXITED(status)) << status;
-    EXPECT_EQ(WEXITSTATUS(status), 1);
+    EXPECT_EQ(wait_bounded(pid, 10.0), 1) << "-1: still running 10 s after SIGTERM";
     const std::string err = read_text(sb.root + "/stderr.txt");
     EXPECT_NE(err.find("instance \"Hanging\": fmi2DoStep(t=0.5, h="), std::string::npos) << err;
     EXPECT_NE(err.find("interrupted"), std::string::npos) << err;
