@@ -1,7 +1,10 @@
 // Master overhead per communication step: the same FMU stepped (a) by a bare loop calling its C
 // functions directly (DoStep + one Get per type of all outputs, nothing else) and (b) by the
-// master's run loop (state-checked wrapper, buffers, grid, row formatting). Reports both per
-// step and their ratio, for the Feedthrough test FMU and, if it has been built, ShipMotion.fmu.
+// master's run loop (state-checked wrapper, buffers, grid, row formatting), and (c) the same
+// run with --isolate (the FMU in a worker process, one socket round trip per FMI call). Reports
+// each per step and the ratios, for the Feedthrough test FMU and, if it has been built,
+// ShipMotion.fmu. This binary hosts the fmu-worker subcommand itself (the worker is the
+// running executable re-executed).
 // Usage: bench_master [extra.fmu ...]
 #include <chrono>
 #include <cstdio>
@@ -14,6 +17,7 @@
 #include "master/cosim.hpp"
 #include "master/csv_writer.hpp"
 #include "master/fmu_instance.hpp"
+#include "master/fmu_worker.hpp"
 #include "master/scenario.hpp"
 #include "master/temp_dir.hpp"
 
@@ -60,8 +64,9 @@ double bare_ns_per_step(const Fmu& fmu, double t0, double h, std::size_t steps) 
     return ns / static_cast<double>(steps);
 }
 
-double master_ns_per_step(Scenario& s, double t0, double h, std::size_t steps, bool csv) {
+double master_ns_per_step(Scenario& s, double t0, double h, std::size_t steps, bool csv, bool isolate = false) {
     RunOptions opt;
+    opt.isolate = isolate;
     opt.start = t0;
     opt.step = h;
     opt.stop = t0 + h * static_cast<double>(steps);
@@ -84,21 +89,28 @@ void bench(const std::string& path, std::size_t steps) {
     double h = de.step_size.value_or(1e-3);
     // Warm-up, then best of three, so page faults and frequency ramps do not count.
     bare_ns_per_step(*s.fmus[0], t0, h, steps / 10 + 1);
-    double bare = 1e300, master = 1e300, master_csv = 1e300;
+    // A round trip costs microseconds, not nanoseconds: fewer steps give the same precision.
+    const std::size_t iso_steps = std::max<std::size_t>(steps / 20, 1000);
+    double bare = 1e300, master = 1e300, master_csv = 1e300, isolated = 1e300;
     for (int rep = 0; rep < 3; ++rep) {
         bare = std::min(bare, bare_ns_per_step(*s.fmus[0], t0, h, steps));
         master = std::min(master, master_ns_per_step(s, t0, h, steps, false));
         master_csv = std::min(master_csv, master_ns_per_step(s, t0, h, steps, true));
+        isolated = std::min(isolated, master_ns_per_step(s, t0, h, iso_steps, false, true));
     }
     std::printf("%-28s %8zu steps  bare %9.1f ns/step  master %9.1f ns/step (x%.2f, +%.1f ns)  "
                 "master+CSV %9.1f ns/step (x%.2f)\n",
                 std::filesystem::path(path).filename().c_str(), steps, bare, master, master / bare, master - bare,
                 master_csv, master_csv / bare);
+    // Includes the worker's start and the library load, spread over the steps.
+    std::printf("%-28s %8zu steps  --isolate %9.1f ns/step (x%.1f in-process master, +%.2f us/step)\n", "", iso_steps,
+                isolated, isolated / master, (isolated - master) / 1000.0);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+    if (argc >= 2 && std::string(argv[1]) == kWorkerSubcommand) return fmu_worker_main(argc, argv);
     try {
         std::printf("rotorsim-master overhead per communication step (all outputs read every step)\n");
         bench(BENCH_TEST_FMU, 200000);

@@ -42,7 +42,14 @@ target_compile_definitions(NoCancelStep PRIVATE TEST_FMU_FEEDTHROUGH TEST_FMU_OM
 target_link_libraries(NoCancelStep PRIVATE rotorsim_fmi2_headers m)
 set_target_properties(NoCancelStep PROPERTIES PREFIX "" SUFFIX ".so" C_VISIBILITY_PRESET hidden
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fmu_binaries)
-add_custom_target(master_test_fmus DEPENDS ${MASTER_TEST_FMUS} NoCancelStep)
+# Feedthrough whose static initializer crashes: --isolate must survive loading it.
+add_library(CrashOnLoad MODULE fmus/test_fmu.c)
+target_compile_definitions(CrashOnLoad PRIVATE TEST_FMU_FEEDTHROUGH TEST_FMU_CRASH_ON_LOAD
+  "TEST_FMU_GUID=\"{8c4e810f-3df3-4a00-8276-176fa3c9f000}\"")
+target_link_libraries(CrashOnLoad PRIVATE rotorsim_fmi2_headers m)
+set_target_properties(CrashOnLoad PROPERTIES PREFIX "" SUFFIX ".so" C_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fmu_binaries)
+add_custom_target(master_test_fmus DEPENDS ${MASTER_TEST_FMUS} NoCancelStep CrashOnLoad)
 set(MASTER_TEST_FMU_DIR ${MASTER_TEST_FMU_DIR} PARENT_SCOPE)
 
 set(MASTER_TEST_DEFS

@@ -9,6 +9,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <thread>
 
 #include <fcntl.h>
@@ -95,7 +96,24 @@ Timed timed_run(const Sandbox& sb, const std::vector<std::string>& args) {
     return t;
 }
 
-std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
+// The master's own message: exactly one line from it, and the last. Without sanitizers it is
+// all of stderr; under ASan the dying worker's report comes first.
+std::string master_line(const std::string& err) {
+    std::size_t count = 0;
+    std::string line, last;
+    std::istringstream in(err);
+    while (std::getline(in, line))
+        if (line.rfind("rotorsim-master: ", 0) == 0) ++count;
+    if (!err.empty() && err.back() == '\n') {
+        std::size_t start = err.rfind('\n', err.size() - 2);
+        last = err.substr(start == std::string::npos ? 0 : start + 1);
+    }
+    EXPECT_EQ(count, 1u) << err;
+#ifndef __SANITIZE_ADDRESS__
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+#endif
+    return last;
+}
 
 // Rows 0, 0.1, ..., 0.5 of y = t: everything before the step from t = 0.5 that misbehaves.
 void expect_rows_up_to_half(const std::string& csv) {
@@ -115,10 +133,10 @@ void expect_rows_up_to_half(const std::string& csv) {
 // nothing left in TMPDIR, no process left.
 void expect_contained(const Sandbox& sb, const Timed& t, const std::string& fmu, const std::string& what) {
     EXPECT_EQ(t.r.code, 1) << t.r.err;
-    EXPECT_EQ(lines(t.r.err), 1u) << t.r.err;
+    const std::string line = master_line(t.r.err);
     const std::string head = "rotorsim-master: " + test_fmu(fmu) + ": instance \"" + fmu + "\": fmi2DoStep(t=0.5, h=";
-    EXPECT_EQ(t.r.err.rfind(head, 0), 0u) << "expected " << head << "\n got: " << t.r.err;
-    EXPECT_NE(t.r.err.find(what), std::string::npos) << "expected: " << what << "\n got: " << t.r.err;
+    EXPECT_EQ(line.rfind(head, 0), 0u) << "expected " << head << "\n got: " << t.r.err;
+    EXPECT_NE(line.find(what), std::string::npos) << "expected: " << what << "\n got: " << t.r.err;
     EXPECT_LT(t.seconds, 2.0 + 1.0) << "with --step-timeout 2";
     expect_rows_up_to_half(read_text(sb.cwd + "/out.csv"));
     EXPECT_TRUE(Sandbox::listing(sb.tmp).empty()) << "left in TMPDIR";
@@ -267,6 +285,22 @@ TEST(Isolate, LibraryRefusedByTheWorkerGivesTheLoaderMessage) {
     EXPECT_EQ(b.err, "rotorsim-master: " + sb.files +
                          "/a.fmu: binaries/linux64/Feedthrough.so: missing function fmi2CancelStep (an FMI 2.0 "
                          "co-simulation FMU must export all 34)\n");
+    EXPECT_TRUE(Sandbox::listing(sb.tmp).empty());
+    EXPECT_TRUE(sandbox_processes(sb).empty());
+}
+
+TEST(Isolate, CrashInTheLibrarysStaticInitializerIsContained) {
+    // The master must not dlopen the library itself: only the worker runs its code.
+    Sandbox sb;
+    write_fmu(sb.files + "/a.fmu", test_xml("Feedthrough"), "CrashOnLoad", "Feedthrough");
+    Timed t = timed_run(sb, {"run", sb.files + "/a.fmu", "--isolate", "-o", "out.csv"});
+    EXPECT_EQ(t.r.code, 1) << t.r.err;
+    EXPECT_EQ(master_line(t.r.err).rfind("rotorsim-master: " + sb.files + "/a.fmu: instance \"Feedthrough\": loading "
+                            "binaries/linux64/Feedthrough.so: the worker process died (",
+                            0),
+              0u)
+        << t.r.err;
+    EXPECT_EQ(read_text(sb.cwd + "/out.csv"), "time,y,x,m,nb,tag\n");
     EXPECT_TRUE(Sandbox::listing(sb.tmp).empty());
     EXPECT_TRUE(sandbox_processes(sb).empty());
 }

@@ -326,6 +326,14 @@ fmi2Status fmi2DoStep(fmi2Component cc, fmi2Real t, fmi2Real h, fmi2Boolean noSe
     return fmi2OK;
 }
 
+/* TEST_FMU_CRASH_ON_LOAD builds a library whose static initializer crashes (dlopen never returns). */
+#ifdef TEST_FMU_CRASH_ON_LOAD
+__attribute__((constructor)) static void crash_on_load(void) {
+    volatile int* volatile nowhere = NULL;
+    *nowhere = 1;
+}
+#endif
+
 /* TEST_FMU_OMIT_CANCELSTEP builds a broken library for the missing-symbol test. */
 #ifndef TEST_FMU_OMIT_CANCELSTEP
 fmi2Status fmi2CancelStep(fmi2Component c) { return bad_state((Inst*)c, "fmi2CancelStep"); }
