@@ -36,7 +36,7 @@ struct RunArgs {
     std::optional<double> start, stop, step, step_timeout;
     std::vector<std::string> sets, records;
     double rtol = 1e-6, atol = 1e-9;
-    bool log = false, no_progress = false, refuse_loops = false;
+    bool log = false, no_progress = false, refuse_loops = false, isolate = false;
 };
 
 // "4GiB", "100M", "1.5 G", "65536": a byte count with an optional binary-multiple suffix.
@@ -84,15 +84,20 @@ int do_run(const RunArgs& a) {
     if (!cap || *cap == 0)
         throw UsageError("--extract-limit " + a.extract_limit + ": not a size (e.g. 4GiB, 500M, 65536)");
     limits.max_total_bytes = *cap;
-    if (a.step_timeout && !(*a.step_timeout > 0 && std::isfinite(*a.step_timeout)))
-        throw UsageError(fmt::format("--step-timeout {}: not a positive number of seconds", *a.step_timeout));
+    if (a.step_timeout && !std::isfinite(*a.step_timeout))
+        throw UsageError(fmt::format("--step-timeout {}: not a finite number of seconds", *a.step_timeout));
     TempDir tmp(limits);
-    // Before any FMU is loaded (it forks a clean-up process) and before anything can hang.
-    RunGuard guard(tmp.path(), a.file, a.step_timeout);
+    // Before any FMU is loaded (it forks a clean-up process) and before anything can hang. With
+    // --isolate the workers' calls have their own timeout, which can be recovered from.
+    RunGuard guard(tmp.path(), a.file, a.isolate ? std::nullopt : a.step_timeout);
     Scenario s;
     if (ends_with(a.file, ".fmu")) s = load_fmu_scenario(a.file, tmp);
     else if (ends_with(a.file, ".ssd") || ends_with(a.file, ".ssp")) s = load_ssp_scenario(a.file, tmp);
     else throw InputError(a.file + ": unknown file type (expected .fmu, .ssd or .ssp)");
+    // In-process the libraries load now, so a broken binary is reported before any output
+    // exists; with --isolate only the workers load them.
+    if (!a.isolate)
+        for (const auto& f : s.fmus) f->load_library();
     for (const auto& x : a.sets) add_set_option(s, x);
     for (const auto& x : a.records) add_record_option(s, x);
     warn_unconnected_inputs(s);
@@ -110,6 +115,8 @@ int do_run(const RunArgs& a) {
     opt.log_debug = a.log;
     opt.progress = !a.no_progress && isatty(STDERR_FILENO);
     opt.refuse_loops = a.refuse_loops;
+    opt.isolate = a.isolate;
+    opt.step_timeout = a.step_timeout;
     opt.interrupted = &guard.interrupted();
     opt.call_watch = guard.call_watch();
     step_count(opt.start, opt.stop, opt.step, s.file);  // refuse a bad grid before creating the output
@@ -173,8 +180,11 @@ int run_cli(int argc, char** argv) {
     run->add_flag("--no-progress", ra.no_progress, "no progress line on stderr");
     run->add_option("--extract-limit", ra.extract_limit,
                     "most bytes all FMU/SSP archives of the run may unpack to, together (default 4GiB)");
+    run->add_flag("--isolate", ra.isolate, "run each FMU instance in a worker process of its own (crash containment)");
     run->add_option("--step-timeout", ra.step_timeout,
-                    "seconds any one FMU call may take; in-process (without --isolate) the run then ends");
+                    "seconds one FMI call may take: with --isolate the worker is killed and the run fails; "
+                    "in-process the master ends")
+        ->check(CLI::PositiveNumber);
 
     std::string result, reference;
     double rtol = 1e-6, atol = 1e-9;

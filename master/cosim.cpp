@@ -213,7 +213,8 @@ RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out) {
     // exchange -> ExitInitializationMode (fmi2-cs-facts.md section 12).
     for (std::size_t c = 0; c < nc; ++c) {
         auto w = watched(c, "fmi2Instantiate", opt.start);
-        comps[c].inst = std::make_unique<Instance>(*s.fmus[c], s.names[c], opt.log_debug);
+        comps[c].inst =
+            make_instance(*s.fmus[c], s.names[c], {opt.log_debug, opt.isolate, opt.step_timeout, opt.interrupted});
     }
     for (const auto& a : s.assignments)
         if (s.var(a.target).causality != "input") {

@@ -32,6 +32,9 @@ endfunction()
 master_test_fmu(Feedthrough TEST_FMU_FEEDTHROUGH "{8c4e810f-3df3-4a00-8276-176fa3c9f000}")
 master_test_fmu(Stairs TEST_FMU_STAIRS "{8c4e810f-3df3-4a00-8276-176fa3c9f001}")
 master_test_fmu(Failing TEST_FMU_FAILING "{8c4e810f-3df3-4a00-8276-176fa3c9f002}")
+# Misbehaving beyond any status: a null dereference / an endless loop in fmi2DoStep (--isolate tests).
+master_test_fmu(Crashing TEST_FMU_CRASHING "{8c4e810f-3df3-4a00-8276-176fa3c9f003}")
+master_test_fmu(Hanging TEST_FMU_HANGING "{8c4e810f-3df3-4a00-8276-176fa3c9f004}")
 # Feedthrough without fmi2CancelStep: the negative tests package it to check symbol resolution.
 add_library(NoCancelStep MODULE fmus/test_fmu.c)
 target_compile_definitions(NoCancelStep PRIVATE TEST_FMU_FEEDTHROUGH TEST_FMU_OMIT_CANCELSTEP
@@ -39,7 +42,14 @@ target_compile_definitions(NoCancelStep PRIVATE TEST_FMU_FEEDTHROUGH TEST_FMU_OM
 target_link_libraries(NoCancelStep PRIVATE rotorsim_fmi2_headers m)
 set_target_properties(NoCancelStep PROPERTIES PREFIX "" SUFFIX ".so" C_VISIBILITY_PRESET hidden
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fmu_binaries)
-add_custom_target(master_test_fmus DEPENDS ${MASTER_TEST_FMUS} NoCancelStep)
+# Feedthrough whose static initializer crashes: --isolate must survive loading it.
+add_library(CrashOnLoad MODULE fmus/test_fmu.c)
+target_compile_definitions(CrashOnLoad PRIVATE TEST_FMU_FEEDTHROUGH TEST_FMU_CRASH_ON_LOAD
+  "TEST_FMU_GUID=\"{8c4e810f-3df3-4a00-8276-176fa3c9f000}\"")
+target_link_libraries(CrashOnLoad PRIVATE rotorsim_fmi2_headers m)
+set_target_properties(CrashOnLoad PROPERTIES PREFIX "" SUFFIX ".so" C_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fmu_binaries)
+add_custom_target(master_test_fmus DEPENDS ${MASTER_TEST_FMUS} NoCancelStep CrashOnLoad)
 set(MASTER_TEST_FMU_DIR ${MASTER_TEST_FMU_DIR} PARENT_SCOPE)
 
 set(MASTER_TEST_DEFS
@@ -71,6 +81,7 @@ add_executable(master_cli_tests
   cli/compare_test.cpp
   cli/robustness_test.cpp
   cli/large_model_test.cpp
+  cli/isolate_test.cpp
   test_support.cpp)
 target_link_libraries(master_cli_tests PRIVATE rotorsim_master_core PkgConfig::LIBZIP fmt::fmt GTest::gtest_main)
 # The large-model test skips its memory bound under the sanitizers (their RSS says nothing).
