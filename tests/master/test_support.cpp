@@ -99,14 +99,24 @@ void write_zip(const std::string& path, const std::vector<ZipEntry>& entries) {
     zip_t* z = zip_open(path.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &err);
     if (!z) throw std::runtime_error("zip_open failed for " + path);
     for (const auto& e : entries) {
-        // libzip copies the buffer only at zip_close; keep it alive with a heap copy it frees.
-        char* buf = static_cast<char*>(std::malloc(e.data.size() + 1));
-        std::copy(e.data.begin(), e.data.end(), buf);
-        zip_source_t* src = zip_source_buffer(z, buf, e.data.size(), 1);
-        zip_int64_t idx = zip_file_add(z, e.name.c_str(), src, ZIP_FL_ENC_RAW | ZIP_FL_OVERWRITE);
-        if (idx < 0) {
-            zip_source_free(src);
-            throw std::runtime_error("zip_file_add failed for " + e.name + ": " + zip_strerror(z));
+        zip_int64_t idx = -1;
+        if (!e.name.empty() && e.name.back() == '/') {
+            idx = zip_dir_add(z, e.name.c_str(), ZIP_FL_ENC_RAW);
+            if (idx < 0) throw std::runtime_error("zip_dir_add failed for " + e.name + ": " + zip_strerror(z));
+        } else {
+            // libzip copies the buffer only at zip_close; keep it alive with a heap copy it frees
+            // (it frees none of length 0: pass no buffer then).
+            char* buf = nullptr;
+            if (!e.data.empty()) {
+                buf = static_cast<char*>(std::malloc(e.data.size()));
+                std::copy(e.data.begin(), e.data.end(), buf);
+            }
+            zip_source_t* src = zip_source_buffer(z, buf, e.data.size(), buf ? 1 : 0);
+            idx = zip_file_add(z, e.name.c_str(), src, ZIP_FL_ENC_RAW | ZIP_FL_OVERWRITE);
+            if (idx < 0) {
+                zip_source_free(src);
+                throw std::runtime_error("zip_file_add failed for " + e.name + ": " + zip_strerror(z));
+            }
         }
         mode_t mode = e.unix_mode ? *e.unix_mode : e.symlink ? (S_IFLNK | 0777) : (S_IFREG | 0644);
         zip_file_set_external_attributes(z, static_cast<zip_uint64_t>(idx), 0, ZIP_OPSYS_UNIX,
