@@ -137,7 +137,15 @@ int run_cli(int argc, char** argv) {
     run->add_flag("--isolate", ra.isolate, "run each FMU instance in a worker process of its own (crash containment)");
     run->add_option("--step-timeout", ra.step_timeout,
                     "with --isolate: kill the worker and fail if one FMI call takes longer than SECONDS")
-        ->check(CLI::PositiveNumber);
+        ->check(CLI::Validator(
+            [](std::string& s) {
+                double v = 0;
+                // Up to 1e6 s (11 days): larger values overflow the clock arithmetic.
+                if (!CLI::detail::lexical_cast(s, v) || !(v > 0) || !(v <= 1e6))
+                    return s + " is not a number of seconds in (0, 1e6]";
+                return std::string();
+            },
+            "SECONDS"));
 
     std::string result, reference;
     double rtol = 1e-6, atol = 1e-9;

@@ -1,7 +1,7 @@
 #include "master/worker_calls.hpp"
 
+#include <algorithm>
 #include <cerrno>
-#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -136,13 +136,10 @@ WorkerCalls::WorkerCalls(const Fmu& fmu, const std::string& instance, const Work
 
 WorkerCalls::~WorkerCalls() {
     if (pid_ <= 0) return;
-    // EOF tells the worker to unload the library and exit; one that does not within the grace
-    // period (stuck in the FMU's destructors) is killed.
-    close(fd_);
-    fd_ = -1;
-    auto grace = std::chrono::milliseconds(
-        opt_.call_timeout ? static_cast<long>(std::ceil(*opt_.call_timeout * 1000)) : 5000);
-    int st = reap(grace);
+    // EOF tells the worker to unload the library and exit; one that does not within 5 s (stuck
+    // in the FMU's destructors) is killed. Not --step-timeout: a normal exit under the leak
+    // checker of a sanitizer build can take longer than a short timeout.
+    int st = reap(std::chrono::milliseconds(5000));
     if (st == -1 || !WIFEXITED(st) || WEXITSTATUS(st) != 0)
         std::fprintf(stderr, "rotorsim-master: warning: %s: instance \"%s\": the worker process did not end cleanly "
                              "after the run (%s)\n",

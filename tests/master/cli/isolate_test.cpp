@@ -96,21 +96,24 @@ Timed timed_run(const Sandbox& sb, const std::vector<std::string>& args) {
     return t;
 }
 
-// The master's own message: exactly one line from it, and the last. Without sanitizers it is
-// all of stderr; under ASan the dying worker's report comes first.
+// The master's error: exactly one line from it, and the last. Without sanitizers it is all of
+// stderr but for warnings about the scenario; under ASan the dying worker's report comes first.
 std::string master_line(const std::string& err) {
-    std::size_t count = 0;
+    std::size_t count = 0, others = 0;
     std::string line, last;
     std::istringstream in(err);
-    while (std::getline(in, line))
+    while (std::getline(in, line)) {
+        if (line.rfind("rotorsim-master: warning: ", 0) == 0) continue;
+        ++others;
         if (line.rfind("rotorsim-master: ", 0) == 0) ++count;
+    }
     if (!err.empty() && err.back() == '\n') {
         std::size_t start = err.rfind('\n', err.size() - 2);
         last = err.substr(start == std::string::npos ? 0 : start + 1);
     }
     EXPECT_EQ(count, 1u) << err;
 #ifndef __SANITIZE_ADDRESS__
-    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+    EXPECT_EQ(others, 1u) << err;
 #endif
     return last;
 }
@@ -257,6 +260,46 @@ TEST(Isolate, SspSystemOfTwoComponentsGivesByteForByteTheSameCsv) {
         EXPECT_EQ(b.err, a.err) << algorithm;
     }
     EXPECT_TRUE(Sandbox::listing(sb.tmp).empty());
+}
+
+TEST(Isolate, CrashOfOneComponentEndsTheOthersWorkerCleanly) {
+    // B's crash unwinds the run: A, still healthy, gets fmi2Terminate and fmi2FreeInstance and
+    // its worker is reaped too.
+    Sandbox sb;
+    fs::create_directories(sb.files + "/resources");
+    fs::copy_file(test_fmu("Feedthrough"), sb.files + "/resources/Feedthrough.fmu");
+    fs::copy_file(test_fmu("Crashing"), sb.files + "/resources/Crashing.fmu");
+    const std::string ssd = sb.files + "/SystemStructure.ssd";
+    write_text(ssd, replace(replace(kTwoComponents, R"(<ssd:Component name="B" source="resources/Feedthrough.fmu">
+        <ssd:Connectors>
+          <ssd:Connector name="u" kind="input"/>
+          <ssd:Connector name="n" kind="input"/>
+          <ssd:Connector name="b" kind="input"/>
+          <ssd:Connector name="y" kind="output"/>
+          <ssd:Connector name="m" kind="output"/>
+          <ssd:Connector name="nb" kind="output"/>
+          <ssd:Connector name="tag" kind="output"/>
+        </ssd:Connectors>)",
+                                        R"(<ssd:Component name="B" source="resources/Crashing.fmu">)"),
+                            R"(<ssd:Connections>
+      <ssd:Connection startElement="A" startConnector="x" endElement="B" endConnector="u"/>
+      <ssd:Connection startElement="A" startConnector="m" endElement="B" endConnector="n"/>
+      <ssd:Connection startElement="A" startConnector="nb" endElement="B" endConnector="b"/>
+    </ssd:Connections>)",
+                            ""));
+    Timed t = timed_run(sb, {"run", ssd, "--step", "0.1", "--isolate", "--step-timeout", "2", "-o", "out.csv"});
+    EXPECT_EQ(t.r.code, 1) << t.r.err;
+    const std::string line = master_line(t.r.err);
+    EXPECT_EQ(line.rfind("rotorsim-master: " + sb.files + "/resources/Crashing.fmu: instance \"B\": fmi2DoStep(t=0.5, h=", 0),
+              0u)
+        << t.r.err;
+    EXPECT_NE(line.find("the worker process died ("), std::string::npos) << t.r.err;
+    auto rows = csv_rows(read_text(sb.cwd + "/out.csv"));
+    ASSERT_EQ(rows.size(), 7u);
+    EXPECT_EQ(rows[0].back(), "B.y");
+    EXPECT_NEAR(std::stod(rows.back().back()), 0.5, 1e-12);
+    EXPECT_TRUE(Sandbox::listing(sb.tmp).empty());
+    EXPECT_TRUE(sandbox_processes(sb).empty()) << "worker process left";
 }
 
 TEST(Isolate, FmuStatusesAreReportedInTheSameWordsAsInProcess) {
