@@ -84,8 +84,6 @@ int do_run(const RunArgs& a) {
     if (!cap || *cap == 0)
         throw UsageError("--extract-limit " + a.extract_limit + ": not a size (e.g. 4GiB, 500M, 65536)");
     limits.max_total_bytes = *cap;
-    if (a.step_timeout && !std::isfinite(*a.step_timeout))
-        throw UsageError(fmt::format("--step-timeout {}: not a finite number of seconds", *a.step_timeout));
     TempDir tmp(limits);
     // Before any FMU is loaded (it forks a clean-up process) and before anything can hang. With
     // --isolate the workers' calls have their own timeout, which can be recovered from.
@@ -184,7 +182,15 @@ int run_cli(int argc, char** argv) {
     run->add_option("--step-timeout", ra.step_timeout,
                     "seconds one FMI call may take: with --isolate the worker is killed and the run fails; "
                     "in-process the master ends")
-        ->check(CLI::PositiveNumber);
+        ->check(CLI::Validator(
+            [](std::string& s) {
+                double v = 0;
+                // Up to 1e6 s (11 days): larger values overflow the clock arithmetic.
+                if (!CLI::detail::lexical_cast(s, v) || !(v > 0) || !(v <= 1e6))
+                    return s + " is not a number of seconds in (0, 1e6]";
+                return std::string();
+            },
+            "SECONDS"));
 
     std::string result, reference;
     double rtol = 1e-6, atol = 1e-9;

@@ -87,11 +87,20 @@ RunOutput run_master(const Sandbox& sb, const std::vector<std::string>& args) {
 }
 
 bool becomes_empty(const std::string& dir, double seconds) {
+    // The clean-up process may be removing entries while we list them: a listing that fails on a
+    // vanished entry means "not empty yet".
+    auto empty_now = [&] {
+        try {
+            return Sandbox::listing(dir).empty();
+        } catch (const fs::filesystem_error&) {
+            return false;
+        }
+    };
     for (int i = 0; i <= static_cast<int>(seconds * 100); ++i) {
-        if (Sandbox::listing(dir).empty()) return true;
+        if (empty_now()) return true;
         usleep(10000);
     }
-    return Sandbox::listing(dir).empty();
+    return empty_now();
 }
 
 void write_zip(const std::string& path, const std::vector<ZipEntry>& entries) {
