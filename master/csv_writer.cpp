@@ -10,6 +10,8 @@
 
 #include <fmt/format.h>
 
+#include "master/posix_io.hpp"
+
 namespace rotorsim::master {
 
 std::string csv_quote(const std::string& s) {
@@ -56,17 +58,8 @@ void CsvWriter::close() {
 }
 
 void CsvWriter::write_line() {
-    const char* p = line_.data();
-    std::size_t left = line_.size();
-    while (left > 0) {
-        ssize_t w = ::write(fd_, p, left);
-        if (w < 0) {
-            if (errno == EINTR) continue;
-            throw std::runtime_error(path_ + ": write failed: " + std::strerror(errno));
-        }
-        p += w;
-        left -= static_cast<std::size_t>(w);
-    }
+    if (!write_all(fd_, line_.data(), line_.size()))
+        throw std::runtime_error(path_ + ": write failed: " + std::strerror(errno));
 }
 
 void CsvWriter::header(const std::vector<std::string>& columns) {

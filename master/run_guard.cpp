@@ -16,6 +16,7 @@
 #include <fmt/format.h>
 
 #include "master/fmu_loader.hpp"
+#include "master/posix_io.hpp"
 #include "master/temp_dir.hpp"
 
 namespace rotorsim::master {
@@ -32,20 +33,6 @@ extern "C" void on_stop_signal(int sig) {
         int saved = errno;  // a handler must leave errno as it found it
         [[maybe_unused]] ssize_t n = ::write(fd, &b, 1);
         errno = saved;
-    }
-}
-
-void write_all(int fd, const std::string& s) {
-    const char* p = s.data();
-    std::size_t left = s.size();
-    while (left > 0) {
-        ssize_t w = ::write(fd, p, left);
-        if (w < 0) {
-            if (errno == EINTR) continue;
-            return;
-        }
-        p += w;
-        left -= static_cast<std::size_t>(w);
     }
 }
 
@@ -151,7 +138,8 @@ RunGuard::~RunGuard() {
 const std::atomic<bool>& RunGuard::interrupted() const { return g_interrupted; }
 
 void RunGuard::end_process(const std::string& why, int code) {
-    write_all(STDERR_FILENO, "rotorsim-master: " + why + "\n");
+    const std::string line = "rotorsim-master: " + why + "\n";
+    write_all(STDERR_FILENO, line.data(), line.size());
     // The result rows are on disk already (one write() per row); the folder goes now rather than
     // waiting for the janitor, so that the caller finds it gone when we are.
     remove_tree(temp_dir_);

@@ -14,6 +14,7 @@
 #include <zip.h>
 
 #include "master/model_description.hpp"
+#include "master/posix_io.hpp"
 
 namespace rotorsim::master {
 namespace {
@@ -212,17 +213,8 @@ std::vector<std::string> extract_zip(const std::string& zip_path, const std::str
                 throw InputError(display + ": " + name + ": more than the run's extraction limit of " +
                                  describe_bytes(limits.max_total_bytes));
             budget.spend_bytes(static_cast<std::uint64_t>(got));
-            const char* p = buf.data();
-            zip_int64_t left = got;
-            while (left > 0) {
-                ssize_t w = ::write(fd.fd, p, static_cast<std::size_t>(left));
-                if (w < 0) {
-                    if (errno == EINTR) continue;
-                    throw InputError(display + ": " + name + ": cannot write: " + std::strerror(errno));
-                }
-                p += w;
-                left -= w;
-            }
+            if (!write_all(fd.fd, buf.data(), static_cast<std::size_t>(got)))
+                throw InputError(display + ": " + name + ": cannot write: " + std::strerror(errno));
         }
     }
     return names;
