@@ -19,6 +19,14 @@ option(ROTORSIM_BUILD_TESTS "Build the test suite" ON)
 option(ROTORSIM_BUILD_BENCH "Build the benchmarks" ON)
 
 add_compile_options(-Wall -Wextra)
+
+# libFuzzer targets of the parsers of untrusted input (README.md, "Fuzzing"):
+# with clang, builds ONLY the fuzz targets and the libraries they need, nothing else.
+option(ROTORSIM_FUZZ "Build only the libFuzzer targets (tests/fuzz; needs CMAKE_CXX_COMPILER=clang++)" OFF)
+if(ROTORSIM_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 if(ROTORSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
