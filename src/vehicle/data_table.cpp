@@ -1,6 +1,7 @@
 #include "vehicle/data_table.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <toml++/toml.h>
@@ -41,7 +42,13 @@ double DataTable::angle(const std::string& key_deg) const { return number(key_de
 int DataTable::integer(const std::string& key) const {
     const auto node = root_->at_path(key);
     if (!node) fail(key, "missing");
-    if (auto v = node.value_exact<int64_t>()) return static_cast<int>(*v);
+    if (auto v = node.value_exact<int64_t>()) {
+        // TOML integers are 64-bit: a value outside int must be an error, not silently wrapped
+        // (blades = 4294967299 would otherwise read as 3 and pass every range check).
+        if (*v < std::numeric_limits<int>::min() || *v > std::numeric_limits<int>::max())
+            fail(key, "out of range (" + std::to_string(*v) + ")");
+        return static_cast<int>(*v);
+    }
     fail(key, "not an integer");
 }
 
@@ -84,7 +91,8 @@ std::vector<Eigen::Vector3d> DataTable::vectors3(const std::string& key) const {
         Eigen::Vector3d v;
         for (int i = 0; i < 3; ++i) {
             auto x = (*p)[static_cast<std::size_t>(i)].value<double>();
-            if (!x) fail(key, "holds a non-number");
+            // nan/inf are refused as in numbers(), so the message names the key (fuzzing contract).
+            if (!x || !std::isfinite(*x)) fail(key, "holds a non-number");
             v[i] = *x;
         }
         out.push_back(v);

@@ -43,3 +43,16 @@ TEST(VehicleData, problems_name_the_file_and_the_key) {
     EXPECT_EQ(message_of([&] { t.vector3("a.v"); }), "test.toml: a.v: needs 3 numbers (x, y, z)");
     EXPECT_NE(message_of([] { DataTable("[a\nx=", "broken.toml"); }).find("broken.toml:1"), std::string::npos);
 }
+
+// Found while writing the reader's fuzz target (tests/fuzz/fuzz_vehicle_data): a 64-bit TOML integer was
+// narrowed to int without a check, and vectors3 let nan/inf through where numbers refuses them.
+TEST(VehicleData, out_of_range_integers_and_non_finite_points_are_errors) {
+    const DataTable t("[a]\nbig = 4294967299\nsmall = -2147483649\nmax = 2147483647\n"
+                      "p = [[0, 0, nan]]\nq = [[1, inf, 0]]\n",
+                      "test.toml");
+    EXPECT_EQ(message_of([&] { t.integer("a.big"); }), "test.toml: a.big: out of range (4294967299)");
+    EXPECT_EQ(message_of([&] { t.integer("a.small"); }), "test.toml: a.small: out of range (-2147483649)");
+    EXPECT_EQ(t.integer("a.max"), 2147483647);
+    EXPECT_EQ(message_of([&] { t.vectors3("a.p"); }), "test.toml: a.p: holds a non-number");
+    EXPECT_EQ(message_of([&] { t.vectors3("a.q"); }), "test.toml: a.q: holds a non-number");
+}
