@@ -17,3 +17,7 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DROTORSIM_SANITIZE=O
 cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 1200
+
+# Fuzzing: libFuzzer targets of every parser of untrusted input (clang-14, ASan + UBSan, build-fuzz/),
+# each committed corpus replayed once, then each target fuzzed briefly; any finding fails the run.
+bash tests/fuzz/run_fuzz.sh

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# CI stage of tests/run.sh (README.md, "Fuzzing"): builds only the libFuzzer targets (clang-14,
+# ASan + UBSan, build-fuzz/), replays every committed corpus input once, then fuzzes each target
+# for a short bounded time from a scratch copy of its corpus. Any crash, leak, UBSan report,
+# uncaught exception or timeout fails the stage (the reproducer is kept under build-fuzz/findings/).
+# ROTORSIM_FUZZ_SECONDS (default 12) sets the fuzzing time per target; dependencies come from
+# packaging/install-deps.sh (run by tests/run.sh first).
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+seconds=${ROTORSIM_FUZZ_SECONDS:-12}
+jobs=$(nproc)
+stage_start=$(date +%s)
+src=tests/fuzz
+bin=build-fuzz/tests/fuzz
+findings=build-fuzz/findings
+
+cmake -S . -B build-fuzz -DROTORSIM_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 >/dev/null
+cmake --build build-fuzz --target fuzz_all -j"$jobs"
+build_end=$(date +%s)
+
+targets=(model_description model_description_xsd ssd ssv zip csv vehicle_data)
+dict_of() {
+  case $1 in
+    model_description*) echo "-dict=$src/model_description.dict" ;;
+    ssd | ssv) echo "-dict=$src/ssp.dict" ;;
+    vehicle_data) echo "-dict=$src/vehicle_data.dict" ;;
+  esac
+}
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+rm -rf "$findings"
+mkdir -p "$findings"
+export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+total=$((2 * ${#targets[@]}))
+n=0
+failed=()
+run() {  # run <name> <log> <command...>
+  local name=$1 log=$2
+  shift 2
+  n=$((n + 1))
+  local t0=$SECONDS
+  if "$@" >"$log" 2>&1; then
+    printf '%2d/%d Test: %-40s Passed  %4d s  %s\n' "$n" "$total" "$name" $((SECONDS - t0)) \
+      "$(grep -Eo 'cov: [0-9]+ ft: [0-9]+' "$log" | tail -1)"
+  else
+    printf '%2d/%d Test: %-40s ***Failed  %4d s\n' "$n" "$total" "$name" $((SECONDS - t0))
+    grep -E '^(==[0-9]+==ERROR|SUMMARY|.*runtime error|.*Test unit written|.*deadly signal|.*ALARM|.*uncaught)' "$log" |
+      head -20 || true
+    cp "$log" "$findings/"
+    failed+=("$name")
+  fi
+}
+for t in "${targets[@]}"; do
+  # Replay: each committed input once, as its own run (crash-free, leak-free, no UBSan report).
+  run "fuzz_${t} replay ($(ls "$src/corpus/$t" | wc -l) inputs)" "$scratch/replay_$t.log" \
+    "$bin/fuzz_$t" -timeout=10 "$src"/corpus/"$t"/*
+done
+for t in "${targets[@]}"; do
+  mkdir -p "$scratch/corpus_$t"
+  cp "$src"/corpus/"$t"/* "$scratch/corpus_$t/"
+  # shellcheck disable=SC2046
+  run "fuzz_${t} ${seconds} s" "$scratch/fuzz_$t.log" \
+    "$bin/fuzz_$t" $(dict_of "$t") -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+    -artifact_prefix="$findings/$t-" "$scratch/corpus_$t"
+done
+end=$(date +%s)
+echo "fuzz stage: build $((build_end - stage_start)) s, replay + fuzzing $((end - build_end)) s, total $((end - stage_start)) s"
+if [ ${#failed[@]} -ne 0 ]; then
+  echo "FUZZING FAILED: ${failed[*]} (reproducers and logs in $findings/)" >&2
+  exit 1
+fi
+echo "100% fuzz tests passed, 0 tests failed out of $total"
