@@ -17,26 +17,22 @@ namespace {
 // toml++ 3.3.0 (Debian 12) has undefined behaviour on some non-ASCII input: its
 // is_non_ascii_horizontal_whitespace() reaches __builtin_unreachable() for U+00A1..U+0499,
 // U+2C5E..U+3057 (but U+3000) and U+FB26..U+FEFE (upstream marzer/tomlplusplus issues #190 and
-// #295, fixed by PR #305 after 3.3.0), and the parser asks it about every character outside
-// strings and comments, after a backslash in a multi-line basic string and after a line-ending
-// backslash. Found by tests/fuzz/fuzz_vehicle_data (UBSan: "execution reached an unreachable
-// program point"). So before toml++ sees the text, non-ASCII characters are refused in those
-// places (outside strings and comments TOML allows none anyway; a backslash escape is ASCII), and
-// the few toml++ cannot skip after a line-ending backslash are refused too. Comments and strings
-// may hold any character, as before. Scanning stops at the first malformed UTF-8 (toml++ reports
-// it and parses no further).
+// #295, fixed by PR #305 after 3.3.0: "return false"), and the parser asks it about characters in
+// many places (after a value, in keys, while scanning ahead over a bare value, after a backslash
+// in a multi-line string). Found by tests/fuzz/fuzz_vehicle_data (UBSan: "execution reached an
+// unreachable program point"). The shield below gives toml++ those characters as stand-ins it
+// handles (U+F0000 + c: private use, plane 15, never whitespace), so it behaves as the fixed
+// version does, and maps string values and error messages back: comments and strings keep
+// holding any character. Input that could make a stand-in ambiguous (plane-15 characters or
+// \U000F escapes) is refused, and so are keys holding such a character (none is ever looked up).
+constexpr char32_t kStandInBase = 0xF0000;
+
 bool toml_3_3_unreachable(char32_t c) {  // the function's own tests, up to its unreachable default
     if (c < 0xA0 || c > 0xFEFF) return false;
     const auto block = (static_cast<std::uint64_t>(c) - 0xA0u) / 0x3FAu;
     if ((std::uint64_t{1} << block) & 0x7FFFFFFFFFFFF75Eu) return false;
     if (c == 0xA0 || c == 0x3000 || c == 0xFEFF) return false;
     return block != 5 && block != 7;
-}
-
-// toml++'s horizontal whitespace (it skips these after a line-ending backslash).
-bool toml_horizontal_whitespace(char32_t c) {
-    return c == ' ' || c == '\t' || c == 0xA0 || c == 0x1680 || c == 0x180E || (c >= 0x2000 && c <= 0x200B) ||
-           c == 0x202F || c == 0x205F || c == 0x2060 || c == 0x3000 || c == 0xFEFF;
 }
 
 // Decodes the UTF-8 character at `i` (advancing `i`); false at malformed or truncated input.
@@ -54,80 +50,111 @@ bool next_char(std::string_view t, std::size_t& i, char32_t& c) {
     return true;
 }
 
-// Throws ModelError "<source>:<line>: ..." where toml++ 3.3.0 would hit its undefined behaviour.
-void refuse_toml_3_3_undefined_input(std::string_view t, const std::string& source) {
-    enum class In { other, comment, basic, literal, ml_basic, ml_literal } in = In::other;
+void append_utf8(std::string& out, char32_t c) {
+    if (c < 0x80) {
+        out += static_cast<char>(c);
+    } else if (c < 0x800) {
+        out += static_cast<char>(0xC0 | (c >> 6));
+        out += static_cast<char>(0x80 | (c & 0x3F));
+    } else if (c < 0x10000) {
+        out += static_cast<char>(0xE0 | (c >> 12));
+        out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
+        out += static_cast<char>(0x80 | (c & 0x3F));
+    } else {
+        out += static_cast<char>(0xF0 | (c >> 18));
+        out += static_cast<char>(0x80 | ((c >> 12) & 0x3F));
+        out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
+        out += static_cast<char>(0x80 | (c & 0x3F));
+    }
+}
+
+bool is_stand_in(char32_t c) { return c >= kStandInBase && toml_3_3_unreachable(c - kStandInBase); }
+
+// The text with every character toml++ 3.3.0 cannot take replaced by its stand-in (lines and
+// columns unchanged); empty when there is none. Malformed UTF-8 is copied as it is (toml++
+// reports it and parses no further).
+std::string shield(std::string_view t, const std::string& source) {
+    std::string out;
     int line = 1;
-    bool after_backslash = false, skipping = false;  // ml_basic: escape / line-ending backslash
-    auto fail = [&](char32_t c, const char* where) {
-        char hex[16];
-        std::snprintf(hex, sizeof hex, "U+%04X", static_cast<unsigned>(c));
-        throw model::ModelError(source + ":" + std::to_string(line) + ": character " + hex + " " + where);
-    };
-    auto starts = [&](std::size_t i, std::string_view s) { return t.substr(i, s.size()) == s; };
-    std::size_t i = starts(0, "\xEF\xBB\xBF") ? 3 : 0;  // a UTF-8 byte order mark, which toml++ skips
-    while (i < t.size()) {
+    for (std::size_t i = 0; i < t.size();) {
         const std::size_t at = i;
         char32_t c = 0;
-        if (!next_char(t, i, c)) return;
+        if (!next_char(t, i, c)) {
+            if (!out.empty()) out.append(t.substr(at));
+            return out;
+        }
         if (c == '\n') ++line;
-        switch (in) {
-        case In::other:
-            if (c >= 0x80) fail(c, "outside a string or comment (TOML allows only ASCII there)");
-            if (c == '#') in = In::comment;
-            else if (c == '"') in = starts(at, "\"\"\"") ? (i = at + 3, In::ml_basic) : In::basic;
-            else if (c == '\'') in = starts(at, "'''") ? (i = at + 3, In::ml_literal) : In::literal;
-            break;
-        case In::comment:
-            if (c == '\n') in = In::other;
-            break;
-        case In::basic:
-            if (c == '\\' && i < t.size()) ++i;  // an escape: the next byte is ASCII or toml++ refuses it
-            else if (c == '"' || c == '\n') in = In::other;
-            break;
-        case In::literal:
-            if (c == '\'' || c == '\n') in = In::other;
-            break;
-        case In::ml_basic:
-            if (after_backslash) {
-                after_backslash = false;
-                if (c >= 0x80) fail(c, "after a backslash (not an escape sequence)");
-                skipping = c == ' ' || c == '\t' || c == '\r' || c == '\n';
-            } else if (skipping) {
-                if (c == '\r' || c == '\n' || toml_horizontal_whitespace(c)) break;  // what toml++ skips
-                skipping = false;
-                if (toml_3_3_unreachable(c))
-                    fail(c, "right after a line-ending backslash (not supported by toml++ 3.3)");
-                if (c == '\\') after_backslash = true;
-                else if (starts(at, "\"\"\"")) i = at + 3, in = In::other;
-            } else if (c == '\\') {
-                after_backslash = true;
-            } else if (starts(at, "\"\"\"")) {
-                i = at + 3;
-                while (i < t.size() && t[i] == '"' && i < at + 5) ++i;  // up to two quotes of the content
-                in = In::other;
-            }
-            break;
-        case In::ml_literal:
-            if (starts(at, "'''")) {
-                i = at + 3;
-                while (i < t.size() && t[i] == '\'' && i < at + 5) ++i;
-                in = In::other;
-            }
+        if ((c >= kStandInBase && c < kStandInBase + 0x10000) ||
+            (c == '\\' && (t.substr(i, 5) == "U000F" || t.substr(i, 5) == "U000f")))
+            throw model::ModelError(source + ":" + std::to_string(line) +
+                                    ": plane-15 private-use characters are not supported in vehicle data");
+        if (toml_3_3_unreachable(c)) {
+            if (out.empty()) out.assign(t.substr(0, at));
+            append_utf8(out, kStandInBase + c);
+        } else if (!out.empty()) {
+            out.append(t.substr(at, i - at));
+        }
+    }
+    return out;
+}
+
+bool has_stand_in(std::string_view s) {
+    for (std::size_t i = 0; i < s.size();) {
+        char32_t c = 0;
+        if (!next_char(s, i, c)) return false;
+        if (is_stand_in(c)) return true;
+    }
+    return false;
+}
+
+std::string unshield(std::string_view s) {
+    if (!has_stand_in(s)) return std::string(s);
+    std::string out;
+    for (std::size_t i = 0; i < s.size();) {
+        const std::size_t at = i;
+        char32_t c = 0;
+        if (!next_char(s, i, c)) {
+            out.append(s.substr(at));
             break;
         }
+        if (is_stand_in(c)) append_utf8(out, c - kStandInBase);
+        else out.append(s.substr(at, i - at));
+    }
+    return out;
+}
+
+void unshield(toml::node& n, const std::string& source) {
+    if (auto* t = n.as_table()) {
+        for (auto&& [k, v] : *t) {
+            if (has_stand_in(k.str()))
+                throw model::ModelError(source + ":" + std::to_string(k.source().begin.line) + ": key \"" +
+                                        unshield(k.str()) + "\": characters like these are not supported in keys");
+            unshield(v, source);
+        }
+    } else if (auto* a = n.as_array()) {
+        for (auto& e : *a) unshield(e, source);
+    } else if (auto* str = n.as_string()) {
+        str->get() = unshield(str->get());
     }
 }
 
 }  // namespace
 
 DataTable::DataTable(std::string_view text, std::string source) : source_(std::move(source)) {
-    refuse_toml_3_3_undefined_input(text, source_);
+    const std::string shielded = shield(text, source_);  // see toml_3_3_unreachable
     try {
-        root_ = new toml::table(toml::parse(text, source_));
+        root_ = new toml::table(toml::parse(shielded.empty() ? text : std::string_view(shielded), source_));
     } catch (const toml::parse_error& e) {
         const auto& where = e.source().begin;
-        throw model::ModelError(source_ + ":" + std::to_string(where.line) + ": " + std::string(e.description()));
+        throw model::ModelError(source_ + ":" + std::to_string(where.line) + ": " + unshield(e.description()));
+    }
+    if (!shielded.empty()) {
+        try {
+            unshield(*root_, source_);
+        } catch (...) {
+            delete root_;
+            throw;
+        }
     }
 }
 

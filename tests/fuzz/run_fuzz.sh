@@ -26,6 +26,9 @@ dict_of() {
     vehicle_data) echo "-dict=$src/vehicle_data.dict" ;;
   esac
 }
+# The targets that read a path write each input to a scratch file under $TMPDIR: tmpfs when there
+# is one (measured: fuzz_zip is I/O-bound on disk, 25 s of CPU in 600 s).
+if [ -d /dev/shm ] && [ -w /dev/shm ]; then export TMPDIR=/dev/shm; fi
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 rm -rf "$findings"

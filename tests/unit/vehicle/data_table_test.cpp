@@ -58,28 +58,36 @@ TEST(VehicleData, out_of_range_integers_and_non_finite_points_are_errors) {
 }
 
 // toml++ 3.3.0 reaches __builtin_unreachable() for some non-ASCII characters where it looks for
-// whitespace (found by tests/fuzz/fuzz_vehicle_data under UBSan): DataTable refuses them there
-// before toml++ parses, and still accepts any character in comments and strings.
-TEST(VehicleData, non_ascii_where_toml_3_3_has_undefined_behaviour_is_an_error) {
+// whitespace (found by tests/fuzz/fuzz_vehicle_data under UBSan; upstream #190, #295): DataTable
+// shields them, so a bad file is toml++'s error naming the line and character, and a good one
+// reads back unchanged.
+TEST(VehicleData, non_ascii_where_toml_3_3_has_undefined_behaviour) {
     EXPECT_EQ(message_of([] { DataTable("a = 1\nb = 2 \u00b0\n", "t.toml"); }),
-              "t.toml:2: character U+00B0 outside a string or comment (TOML allows only ASCII there)");
+              "t.toml:2: Error while parsing key-value pair: expected a comment or whitespace, saw '\u00b0'");
     EXPECT_EQ(message_of([] { DataTable("\u00e9 = 1\n", "t.toml"); }),
-              "t.toml:1: character U+00E9 outside a string or comment (TOML allows only ASCII there)");
-    EXPECT_EQ(message_of([] { DataTable("a = 1 \ufb30\n", "t.toml"); }),
-              "t.toml:1: character U+FB30 outside a string or comment (TOML allows only ASCII there)");
-    // Upstream issue #190: a line-ending backslash in a multi-line string, then U+00A7.
-    EXPECT_EQ(message_of([] { DataTable("s = \"\"\"x\\\n  \u00a7\"\"\"\n", "t.toml"); }),
-              "t.toml:2: character U+00A7 right after a line-ending backslash (not supported by toml++ 3.3)");
+              "t.toml:1: Error while parsing root table: expected keys, tables, whitespace or comments, saw "
+              "'\u00e9'");
+    EXPECT_EQ(message_of([] { DataTable("a = 1 \ufb30\n", "t.toml"); }).substr(0, 9), "t.toml:1:");
+    EXPECT_EQ(message_of([] { DataTable("izz =0x'\u0399ubl", "t.toml"); }).substr(0, 9), "t.toml:1:");  // reproducer 2
     EXPECT_EQ(message_of([] { DataTable("s = \"\"\"x\\\u3001\"\"\"\n", "t.toml"); }),
-              "t.toml:1: character U+3001 after a backslash (not an escape sequence)");
+              "t.toml:1: Error while parsing string: unknown escape sequence '\\\u3001'");
+    EXPECT_EQ(message_of([] { DataTable("\"\u00b0\" = 1\n", "t.toml"); }),
+              "t.toml:1: key \"\u00b0\": characters like these are not supported in keys");
+    EXPECT_EQ(message_of([] { DataTable("s = \"\\U000F00B0\"\n", "t.toml"); }),
+              "t.toml:1: plane-15 private-use characters are not supported in vehicle data");
     const DataTable ok("\ufeff# \u00a7 \u00b0 \u3001\n[a] # \u00e9\n"
                        "s = \"\u00b0\\\"\u00e9\"\n"
                        "l = '\u3001'\n"
-                       "m = \"\"\"\n\u00b0\\\n  \u4e2d\"\"\"\n"
-                       "n = '''\u00e9'''\n",
+                       "m = \"\"\"\n\u00b0\\\n  \u00a7\u4e2d\"\"\"\n"  // upstream #190: line-ending backslash, U+00A7
+                       "n = '''\u00e9'''\n"
+                       "v = [\"\u0399\", '\ufb30']\n"
+                       "e = \"\\u00b0\"\n",
                        "ok.toml");
     EXPECT_EQ(ok.text("a.s"), "\u00b0\"\u00e9");
     EXPECT_EQ(ok.text("a.l"), "\u3001");
-    EXPECT_EQ(ok.text("a.m"), "\u00b0\u4e2d");
+    EXPECT_EQ(ok.text("a.m"), "\u00b0\u00a7\u4e2d");
     EXPECT_EQ(ok.text("a.n"), "\u00e9");
+    EXPECT_EQ(ok.text("a.v[0]"), "\u0399");
+    EXPECT_EQ(ok.text("a.v[1]"), "\ufb30");
+    EXPECT_EQ(ok.text("a.e"), "\u00b0");
 }
