@@ -38,6 +38,7 @@ set_target_properties(rotorsim-master PROPERTIES EXCLUDE_FROM_ALL ON)
 set(ROTORSIM_SRC ${CMAKE_SOURCE_DIR}/src)
 add_library(rotorsim_fuzz_vehicle STATIC
   ${ROTORSIM_SRC}/vehicle/data_table.cpp
+  ${ROTORSIM_SRC}/vehicle/toml_shield.cpp
   ${ROTORSIM_SRC}/vehicle/helicopter_configuration.cpp
   ${ROTORSIM_SRC}/vehicle/helicopter_model.cpp
   ${ROTORSIM_SRC}/vehicle/rigid_body.cpp

@@ -72,4 +72,4 @@ if [ ${#failed[@]} -ne 0 ]; then
   echo "FUZZING FAILED: ${failed[*]} (reproducers and logs in $findings/)" >&2
   exit 1
 fi
-echo "100% fuzz tests passed, 0 tests failed out of $total"
+echo "fuzz: $total passed, 0 failed"
