@@ -10,7 +10,9 @@ add_library(rotorsim_modeldesc STATIC
 target_include_directories(rotorsim_modeldesc PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(rotorsim_modeldesc PUBLIC LibXml2::LibXml2)
 
-# Everything but main, so the tests can exercise the pieces directly.
+# Everything but main, so the tests can exercise the pieces directly. Threads: the run guard's
+# watchdog (found here too for builds that configure only this folder's targets, e.g. the fuzzers).
+find_package(Threads REQUIRED)
 add_library(rotorsim_master_core STATIC
   temp_dir.cpp
   zip_extract.cpp
