@@ -24,7 +24,7 @@ struct RunOptions {
     bool isolate = false;                 // --isolate: every instance in a worker process of its own
     std::optional<double> step_timeout;  // --step-timeout seconds per FMI call (used by --isolate)
     const std::atomic<bool>* interrupted = nullptr;  // set from a signal handler: stop cleanly
-    CallWatch* call_watch = nullptr;  // told of every FMU call, for the in-process call timeout
+    CallWatch* call_watch = nullptr;  // told of every FMU call: names the call a signal or timeout ends
 };
 
 struct RunResult {
