@@ -28,9 +28,30 @@ add_library(rotorsim_master_core STATIC
   csv_writer.cpp
   csv_compare.cpp
   run_guard.cpp
+  sweep/expression.cpp
+  sweep/metrics.cpp
+  sweep/variants.cpp
+  sweep/run_process.cpp
+  sweep/sweep.cpp
+  sweep/mpi_sweep.cpp
   cli.cpp)
 target_link_libraries(rotorsim_master_core PUBLIC rotorsim_modeldesc rotorsim_fmi2_headers
   PRIVATE PkgConfig::LIBZIP CLI11::CLI11 fmt::fmt Threads::Threads ${CMAKE_DL_LIBS})
+# `sweep` under mpirun (master/sweep/mpi_sweep.hpp): with Open MPI when it is installed, absent
+# otherwise. Not in sanitizer or fuzz builds: Open MPI's own allocations at MPI_Init are reported
+# as leaks there, and nothing of the sweep's MPI part parses untrusted input.
+option(ROTORSIM_MPI "Build rotorsim-master sweep with MPI when Open MPI is found" ON)
+set(ROTORSIM_HAVE_MPI OFF)
+if(ROTORSIM_MPI AND NOT ROTORSIM_FUZZ AND NOT ROTORSIM_ANY_SANITIZER)
+  find_package(MPI COMPONENTS CXX QUIET)
+  if(MPI_CXX_FOUND)
+    set(ROTORSIM_HAVE_MPI ON)
+    target_link_libraries(rotorsim_master_core PRIVATE MPI::MPI_CXX)
+    set_source_files_properties(sweep/mpi_sweep.cpp PROPERTIES COMPILE_DEFINITIONS ROTORSIM_HAVE_MPI=1)
+  endif()
+endif()
+set(ROTORSIM_HAVE_MPI ${ROTORSIM_HAVE_MPI} PARENT_SCOPE)
+message(STATUS "rotorsim-master sweep under MPI: ${ROTORSIM_HAVE_MPI}")
 # fmt is used in public headers' implementations only; tests using fmt link it themselves.
 # The schemas at run time: installed next to the binary, or (build tree, CI) the source tree.
 target_compile_definitions(rotorsim_master_core PRIVATE

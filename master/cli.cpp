@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <exception>
 #include <new>
+#include <thread>
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -17,6 +18,7 @@
 #include "master/fmu_instance.hpp"
 #include "master/scenario.hpp"
 #include "master/run_guard.hpp"
+#include "master/sweep/sweep.hpp"
 #include "master/temp_dir.hpp"
 
 namespace rotorsim::master {
@@ -192,6 +194,32 @@ int run_cli(int argc, char** argv) {
             },
             "SECONDS"));
 
+    sweep::SweepOptions so;
+    so.jobs = std::max(1u, std::thread::hardware_concurrency());
+    bool sweep_no_progress = false;
+    auto* sw = app.add_subcommand("sweep", "run one scenario for many parameter values (grid, table, Monte Carlo), "
+                                           "on local cores or MPI ranks, into one summary table");
+    sw->add_option("file", so.scenario, ".fmu, .ssd or .ssp")->required();
+    sw->add_option("run-options", so.run_args, "after --: options given to every run (as for `run`)");
+    sw->add_option("--vary", so.plan.vary, "NAME=a,b,c | NAME=lo:hi (integers) | NAME=lo:step:hi; repeatable (a grid)");
+    sw->add_option("--table", so.plan.table, "CSV of variants: one run per row, one parameter per column");
+    sw->add_option("--samples", so.plan.samples, "Monte Carlo: runs per variant, drawn with --dist and --seed-param");
+    sw->add_option("--seed", so.plan.seed, "Monte Carlo seed (default 1); run K's values depend on it and K only");
+    sw->add_option("--dist", so.plan.dists, "NAME=uniform(a,b) | normal(mean,sd) | list(v1,v2,...); repeatable");
+    sw->add_option("--seed-param", so.plan.seed_params, "an integer parameter given a random seed per run; repeatable");
+    sw->add_option("--metric", so.metrics, "NAME=FUNCTION(...): initial, final, min, max, mean, rms (of an expression), "
+                                           "when(E, C), before(E, C), time_when(C), count_nonfinite(); repeatable");
+    sw->add_option("--pass", so.pass, "a run passes when it is ok and this expression over metrics holds");
+    sw->add_option("--min-pass", so.min_pass, "exit 1 when fewer runs pass");
+    sw->add_option("--output,-o", so.output, "summary CSV (default stdout)");
+    sw->add_option("--results", so.results_dir, "keep each run's result CSV and log in this folder");
+    sw->add_option("--only", so.only, "make only run K (0-based) of the sweep");
+    sw->add_option("--jobs,-j", so.jobs, "runs at a time on this machine (default: the cores); ignored under mpirun")
+        ->check(CLI::Range(1u, 4096u));
+    sw->add_option("--timeout", so.timeout, "seconds a run may take; it is then stopped and recorded as timeout")
+        ->check(CLI::PositiveNumber);
+    sw->add_flag("--no-progress", sweep_no_progress, "no progress bar on stderr");
+
     std::string result, reference;
     double rtol = 1e-6, atol = 1e-9;
     auto* cmp = app.add_subcommand("compare", "compare a result CSV with a reference CSV");
@@ -209,6 +237,10 @@ int run_cli(int argc, char** argv) {
     }
     try {
         if (*run) return do_run(ra);
+        if (*sw) {
+            so.progress = !sweep_no_progress && isatty(STDERR_FILENO);
+            return sweep::run_sweep(so);
+        }
         return do_compare(result, reference, rtol, atol);
     } catch (const UsageError& e) {
         std::fprintf(stderr, "rotorsim-master: usage: %s\n", e.what());

@@ -82,11 +82,15 @@ add_executable(master_cli_tests
   cli/robustness_test.cpp
   cli/large_model_test.cpp
   cli/isolate_test.cpp
+  cli/sweep_test.cpp
   test_support.cpp)
 target_link_libraries(master_cli_tests PRIVATE rotorsim_master_core PkgConfig::LIBZIP fmt::fmt GTest::gtest_main)
 # The large-model test skips its memory bound under the sanitizers (their RSS says nothing).
 target_compile_definitions(master_cli_tests PRIVATE ${MASTER_TEST_DEFS} ROTORSIM_SANITIZED=$<BOOL:${ROTORSIM_SANITIZE}>)
 add_dependencies(master_cli_tests rotorsim-master master_test_fmus)
+if(ROTORSIM_HAVE_MPI)
+  target_compile_definitions(master_cli_tests PRIVATE MASTER_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 gtest_discover_tests(master_cli_tests TEST_PREFIX "master.cli." DISCOVERY_TIMEOUT 60)
 
 # ---- measuring tool: an FMU with a large modelDescription (not a test) ---------------------
