@@ -26,7 +26,7 @@ double now_seconds() {
 constexpr double kKillGraceSeconds = 5.0;  // after SIGTERM: the run's guard needs at most ~2 s
 
 std::string clip(std::string s) {
-    if (s.size() > 400) s = s.substr(0, 397) + "...";
+    if (s.size() > 600) s = s.substr(0, 597) + "...";
     return s;
 }
 
@@ -148,7 +148,7 @@ void RunProcess::finish(int st) {
 
 std::string failure_reason(const std::string& log_path) {
     std::ifstream in(log_path);
-    std::string line, best, last;
+    std::string line, best, last, fmu_error;
     const std::string prefix = "rotorsim-master: ";
     while (std::getline(in, line)) {
         if (line.empty()) continue;
@@ -157,9 +157,15 @@ std::string failure_reason(const std::string& log_path) {
             std::string rest = line.substr(prefix.size());
             if (rest.rfind("warning:", 0) == 0 || rest.rfind("note:", 0) == 0) continue;
             best = rest;
+        } else if (line[0] == '[' && (line.find("] fmi2Error ") != std::string::npos ||
+                                      line.find("] fmi2Fatal ") != std::string::npos)) {
+            // The FMU's own words on why (its logger line "[instance] fmi2Error category: message"):
+            // the master's line only says which call returned the error.
+            fmu_error = line;
         }
     }
-    return clip(best.empty() ? last : best);
+    if (best.empty()) return clip(last);
+    return clip(fmu_error.empty() ? best : best + "; the FMU logged: " + fmu_error);
 }
 
 std::string run_note(const std::string& log_path) {

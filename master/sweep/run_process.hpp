@@ -50,7 +50,7 @@ private:
 };
 
 // The line of a run's log that says why it failed: the last "rotorsim-master: ..." line that is
-// not a warning or note (prefix removed), else the last non-empty line; at most 400 characters.
+// not a warning or note (prefix removed), else the last non-empty line; plus the last error an FMU logged, at most 600 characters.
 std::string failure_reason(const std::string& log_path);
 // The note of a run that an FMU ended early ("rotorsim-master: note: ..."), or "".
 std::string run_note(const std::string& log_path);

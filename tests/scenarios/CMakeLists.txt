@@ -43,13 +43,16 @@ endif()
 
 # Issue 6: the robustness sweep (thesis Table 7.7, configurations 0-11) through the master; the
 # script exits 0 when at least 9 of the 12 land and prints the table naming the ones that do not.
-# Release builds only: it flies twelve 190 s approaches (~25 s), and the sanitizer build already
+# Issue 14: it is two `rotorsim-master sweep`s now (trims, then landings, two at a time), and its
+# verdicts must be those of the shell-loop version it replaced (scenarios/reference/
+# robustness_verdicts.csv, written by that version at commit d238bd5: 11 of 12 land, configuration 7
+# tips over after touching down within the limits; the touchdown figures agree to every printed digit).
+# Release builds only: it flies twelve 190 s approaches (~30 s), and the sanitizer build already
 # flies the same code in scenario.ShipLanding.*.
 if(NOT ROTORSIM_SANITIZE)
   add_test(NAME scenario.robustness_sweep.at_least_9_of_12_configurations_land
     COMMAND bash ${CMAKE_SOURCE_DIR}/scenarios/robustness_sweep.sh $<TARGET_FILE:rotorsim-master>
-            ${ROTORSIM_SCENARIO_OUT}/ship_landing.ssp ${ROTORSIM_FMU_DIR}/Puma.fmu
-            ${CMAKE_CURRENT_BINARY_DIR}/robustness_sweep)
+            ${ROTORSIM_SCENARIO_OUT}/ship_landing.ssp ${CMAKE_CURRENT_BINARY_DIR}/robustness_sweep)
   set_tests_properties(scenario.robustness_sweep.at_least_9_of_12_configurations_land PROPERTIES
-    ENVIRONMENT "ROTORSIM=$<TARGET_FILE:rotorsim_cli>")
+    ENVIRONMENT "ROTORSIM=$<TARGET_FILE:rotorsim_cli>;EXPECT_VERDICTS=${CMAKE_SOURCE_DIR}/scenarios/reference/robustness_verdicts.csv")
 endif()
