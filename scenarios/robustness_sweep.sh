@@ -5,10 +5,8 @@
 #  1. trims: each configuration's ship landing run for one step; Puma.fmu trims itself
 #     (start_trimmed) and its trim controls, read at t = 0, become the next sweep's servo
 #     initial positions (the metric names are the Actuators parameters they feed);
-#  2. landings: the 190 s approach of each configuration, its touchdown metrics and the verdict
-#     of ship_landing_summary.awk's limits (within 2 m of the spot, sink rate below 1.5 m/s
-#     relative to the deck, heading within 10 deg, no NaN), for runs that end without error (a
-#     touchdown followed by tipping over is not a landing).
+#  2. landings: the 190 s approach of each configuration, its touchdown metrics and verdict
+#     (landing_metrics.sh: ship_landing_summary.awk's limits, and no error after touchdown).
 #
 #   scenarios/robustness_sweep.sh MASTER SHIP_LANDING.ssp OUT_DIR [sea_state]
 #
@@ -33,16 +31,9 @@ done
 
 pilot_sets=()
 for s in ${PILOT_SETS:-}; do pilot_sets+=(--set "$s"); done
-td='heli.contact_force > 0'
+source "$here/landing_metrics.sh"
 "$master" sweep "$ssp" --table "$out/trims.csv" --jobs "${JOBS:-2}" --no-progress -o "$out/landings.csv" \
-  --metric "t_td=time_when($td)" \
-  --metric "td_ahead=when(heli.north - ship.spot_position_north, $td)" \
-  --metric "td_right=when(heli.east - ship.spot_position_east, $td)" \
-  --metric "td_error=when(hypot(heli.north - ship.spot_position_north, heli.east - ship.spot_position_east), $td)" \
-  --metric "td_sink=before(heli.gear_closing_speed, $td)" \
-  --metric "td_heading=when(deg(heli.heading), $td)" \
-  --metric "nonfinite=count_nonfinite()" \
-  --pass "td_error < 2 and td_sink < 1.5 and abs(td_heading) < 10 and nonfinite == 0" \
+  "${landing_metrics[@]}" \
   -- --set ship.sea_state="$sea_state" "${pilot_sets[@]}" || exit 1
 
 # The table, one line per configuration.

@@ -44,3 +44,10 @@ rotorsim_add_bench(bench_ship_landing bench_ship_landing.cpp)
 target_compile_definitions(bench_ship_landing PRIVATE BENCH_MASTER="$<TARGET_FILE:rotorsim-master>"
   BENCH_SSP="${ROTORSIM_SCENARIO_OUT}/ship_landing.ssp")
 add_dependencies(bench_ship_landing rotorsim-master ship_landing_ssp)
+
+# Issue 14: 100 ship landings through `rotorsim-master sweep`, --jobs 2 against --jobs 1 (goal:
+# at least 1.8x on 2 cores).
+rotorsim_add_bench(bench_sweep bench_sweep.cpp)
+target_compile_definitions(bench_sweep PRIVATE BENCH_MASTER="$<TARGET_FILE:rotorsim-master>"
+  BENCH_SSP="${ROTORSIM_SCENARIO_OUT}/ship_landing.ssp")
+add_dependencies(bench_sweep rotorsim-master ship_landing_ssp)

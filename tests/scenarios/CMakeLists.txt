@@ -56,3 +56,15 @@ if(NOT ROTORSIM_SANITIZE)
   set_tests_properties(scenario.robustness_sweep.at_least_9_of_12_configurations_land PROPERTIES
     ENVIRONMENT "ROTORSIM=$<TARGET_FILE:rotorsim_cli>;EXPECT_VERDICTS=${CMAKE_SOURCE_DIR}/scenarios/reference/robustness_verdicts.csv")
 endif()
+
+# Issue 14: the sea-state Monte Carlo of the ship landing (scenarios/sea_state_study.sh) in its CI
+# size: sea states 0-6, one wave seed each (7 landings, two at a time, ~30 s). It must write a
+# row per sea state and land at sea state 0 (the main job). The study's statistics need the full
+# size (`scenarios/sea_state_study.sh ... 20` for 140 landings); the sweep's repeatability per run
+# (--only) is tested in master.cli.Sweep.*. Release builds only, like the robustness sweep.
+if(NOT ROTORSIM_SANITIZE)
+  add_test(NAME scenario.sea_state_study.writes_a_row_per_sea_state_and_lands_in_calm_sea
+    COMMAND bash -c "bash \"$0\" \"$1\" \"$2\" \"$3\" 1 6 && awk -F, 'NR == 2 && $4 != 1 { bad = 1 } END { exit bad || NR != 8 }' \"$3/sea_states.csv\""
+            ${CMAKE_SOURCE_DIR}/scenarios/sea_state_study.sh $<TARGET_FILE:rotorsim-master>
+            ${ROTORSIM_SCENARIO_OUT}/ship_landing.ssp ${CMAKE_CURRENT_BINARY_DIR}/sea_state_study)
+endif()

@@ -1,0 +1,17 @@
+# Sourced by the ship-landing studies: the `rotorsim-master sweep` options that measure a landing
+# and judge it by ship_landing_summary.awk's limits (within 2 m of the spot, sink rate below
+# 1.5 m/s relative to the deck, heading within 10 deg, no NaN anywhere). The touchdown is the
+# first row with gear contact; its sink rate is the closing speed on the row before (the contact
+# row's is already the impact's), as the summary awk takes it. A run must also end without error
+# to pass (a touchdown followed by tipping over is not a landing).
+td='heli.contact_force > 0'
+landing_metrics=(
+  --metric "t_td=time_when($td)"
+  --metric "td_ahead=when(heli.north - ship.spot_position_north, $td)"
+  --metric "td_right=when(heli.east - ship.spot_position_east, $td)"
+  --metric "td_error=when(hypot(heli.north - ship.spot_position_north, heli.east - ship.spot_position_east), $td)"
+  --metric "td_sink=before(heli.gear_closing_speed, $td)"
+  --metric "td_heading=when(deg(heli.heading), $td)"
+  --metric "nonfinite=count_nonfinite()"
+  --pass "td_error < 2 and td_sink < 1.5 and abs(td_heading) < 10 and nonfinite == 0"
+)
