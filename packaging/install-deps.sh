@@ -14,6 +14,7 @@ packages=(
   libgtest-dev libbenchmark-dev             # tests and benchmarks
   binutils                                  # nm / readelf checks of the FMU binaries
   gnuplot-nox                               # rotorsim CLI sweep plots (SVG)
+  openmpi-bin libopenmpi-dev                # rotorsim-master sweep under mpirun
   clang-14 libclang-rt-14-dev               # libFuzzer + ASan/UBSan runtimes for tests/fuzz (tests/run.sh stage)
 )
 missing=()
