@@ -202,8 +202,14 @@ TEST(Sweep, CrashHangAndFailureAreRecordedWhileTheOthersComplete) {
     EXPECT_EQ(t.at(0, "label"), "nominal");
     EXPECT_EQ(t.at(0, "status"), "ok");
     EXPECT_EQ(t.at(0, "t_end"), "1");
+#if ROTORSIM_SANITIZED
+    // The sanitizers catch the null dereference themselves and end the process with exit code 1.
+    EXPECT_EQ(t.at(1, "status"), "failed");
+    EXPECT_NE(t.at(1, "reason"), "");
+#else
     EXPECT_EQ(t.at(1, "status"), "crashed");
     EXPECT_NE(t.at(1, "reason").find("signal 11"), std::string::npos) << t.at(1, "reason");
+#endif
     EXPECT_EQ(t.at(2, "status"), "timeout");
     EXPECT_NE(t.at(2, "reason").find("--timeout"), std::string::npos) << t.at(2, "reason");
     EXPECT_EQ(t.at(3, "status"), "failed");
@@ -212,7 +218,10 @@ TEST(Sweep, CrashHangAndFailureAreRecordedWhileTheOthersComplete) {
     EXPECT_EQ(t.at(1, "t_end"), "0.30000000000000004");
     EXPECT_EQ(t.at(3, "t_end"), "0.30000000000000004");
     EXPECT_EQ(t.at(4, "status"), "ok");
-    EXPECT_NE(r.err.find("5 of 5 runs made: 2 ok, 1 failed, 1 crashed, 1 timeout"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(ROTORSIM_SANITIZED ? "5 of 5 runs made: 2 ok, 2 failed, 1 timeout"
+                                            : "5 of 5 runs made: 2 ok, 1 failed, 1 crashed, 1 timeout"),
+              std::string::npos)
+        << r.err;
     // Every run's temporary folder is gone, the hung one's too.
     EXPECT_TRUE(becomes_empty(sb.tmp, 10));
 }
