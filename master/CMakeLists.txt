@@ -28,6 +28,10 @@ add_library(rotorsim_master_core STATIC
   csv_writer.cpp
   csv_compare.cpp
   run_guard.cpp
+  test_signal.cpp
+  events_file.cpp
+  input_table.cpp
+  test_inputs.cpp
   cli.cpp)
 target_link_libraries(rotorsim_master_core PUBLIC rotorsim_modeldesc rotorsim_fmi2_headers
   PRIVATE PkgConfig::LIBZIP CLI11::CLI11 fmt::fmt Threads::Threads ${CMAKE_DL_LIBS})

@@ -18,6 +18,7 @@
 #include "master/scenario.hpp"
 #include "master/run_guard.hpp"
 #include "master/temp_dir.hpp"
+#include "master/test_inputs.hpp"
 
 namespace rotorsim::master {
 namespace {
@@ -35,6 +36,8 @@ struct RunArgs {
     std::string file, output, expect, algorithm = "gauss-seidel", extract_limit = "4GiB";
     std::optional<double> start, stop, step, step_timeout;
     std::vector<std::string> sets, records;
+    std::vector<std::string> events;                           // --events FILE, repeatable
+    std::string input, input_interpolation = "linear";        // --input FILE.csv
     double rtol = 1e-6, atol = 1e-9;
     bool log = false, no_progress = false, refuse_loops = false, isolate = false;
 };
@@ -98,7 +101,9 @@ int do_run(const RunArgs& a) {
         for (const auto& f : s.fmus) f->load_library();
     for (const auto& x : a.sets) add_set_option(s, x);
     for (const auto& x : a.records) add_record_option(s, x);
-    warn_unconnected_inputs(s);
+    // Test inputs (--events, --input; test_inputs.hpp): names resolved now, times checked below.
+    TestInputs test_inputs = TestInputs::read(s, {a.events, a.input, a.input_interpolation == "linear"});
+    warn_unconnected_inputs(s, test_inputs.variables());
     refuse_output_over_input(a.output, s, a.expect);
 
     RunOptions opt;
@@ -118,6 +123,8 @@ int do_run(const RunArgs& a) {
     opt.interrupted = &guard.interrupted();
     opt.call_watch = guard.call_watch();
     step_count(opt.start, opt.stop, opt.step, s.file);  // refuse a bad grid before creating the output
+    test_inputs.prepare(opt.start, opt.stop, opt.step);  // event times against the run, before any row
+    opt.test_inputs = test_inputs.empty() ? nullptr : &test_inputs;
 
     // Without --output the rows go to stdout, unless they are only needed for --expect.
     std::string out_path = a.output.empty() ? (a.expect.empty() ? "-" : tmp.path() + "/results.csv") : a.output;
@@ -168,6 +175,12 @@ int run_cli(int argc, char** argv) {
     run->add_option("--output,-o", ra.output, "result CSV (default: stdout)");
     run->add_option("--set", ra.sets, "Component.variable=value (single FMU: variable=value), repeatable");
     run->add_option("--record", ra.records, "also record Component.variable (locals, parameters), repeatable");
+    run->add_option("--events", ra.events, "test inputs: an events file (at T set|step|ramp|doublet|3211|sweep ...), "
+                                           "repeatable");
+    run->add_option("--input", ra.input, "test inputs: a CSV table, first column time, then variables");
+    run->add_option("--input-interpolation", ra.input_interpolation,
+                    "linear (default; Real columns) or hold; Integer and Boolean columns always hold")
+        ->check(CLI::IsMember({"linear", "hold"}));
     run->add_option("--algorithm", ra.algorithm, "gauss-seidel (default) or jacobi")
         ->check(CLI::IsMember({"gauss-seidel", "jacobi"}));
     run->add_flag("--log", ra.log, "enable the FMUs' debug logging (all categories)");

@@ -10,6 +10,7 @@
 
 #include "master/fmu_instance.hpp"
 #include "master/system_graph.hpp"
+#include "master/test_inputs.hpp"
 
 namespace rotorsim::master {
 namespace {
@@ -63,6 +64,9 @@ struct Comp {
     std::vector<Transfer> step_in;
     Buffer init_writes;              // step links and parameter links, for initialization mode
     std::vector<Transfer> init_in;
+    // Real destination var index -> its position in writes.r / init_writes.r: the value a
+    // connection delivers, to which a test input (--events) is added.
+    std::map<std::size_t, std::size_t> step_real_pos, init_real_pos;
 };
 
 void get_all(Comp& c, bool init_mode) {
@@ -187,6 +191,10 @@ RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out) {
         Slot src = comps[l.src.comp].read_slot.at(l.src.var);
         c.init_in.push_back({l.src.comp, src, c.init_writes.add(k, v.value_reference), l.factor, l.offset});
         if (!l.init_only) c.step_in.push_back({l.src.comp, src, c.writes.add(k, v.value_reference), l.factor, l.offset});
+        if (k == kReal) {
+            c.init_real_pos[l.dst.var] = c.init_in.back().dst.pos;
+            if (!l.init_only) c.step_real_pos[l.dst.var] = c.step_in.back().dst.pos;
+        }
     }
     std::vector<std::pair<std::size_t, Slot>> column_slots;
     for (const auto& col : s.columns) column_slots.push_back({col.var.comp, comps[col.var.comp].read_slot.at(col.var.var)});
@@ -204,6 +212,19 @@ RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out) {
             }
         }
         out->end_row();
+    };
+    // Test inputs (--events, --input; test_inputs.hpp): set on component ci after its connection
+    // values and before it steps (at t0: in each initialization pass), so that they override or add
+    // to what the connections delivered. Whatever iterates the transfers must call it after each.
+    auto apply_test_inputs = [&](std::size_t ci, double t, bool init) {
+        if (!opt.test_inputs) return;
+        Comp& c = comps[ci];
+        auto w = watched(ci, "fmi2Set* (test inputs)", t);
+        opt.test_inputs->apply(ci, t, *c.inst, [&](std::size_t var) {
+            if (!init)
+                if (auto it = c.step_real_pos.find(var); it != c.step_real_pos.end()) return c.writes.r[it->second];
+            return c.init_writes.r[c.init_real_pos.at(var)];  // also a parameter fed at initialization only
+        });
     };
     auto check_interrupt = [&] {
         if (opt.interrupted && opt.interrupted->load()) throw SimulationError(s.file + ": interrupted");
@@ -254,6 +275,7 @@ RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out) {
                 settled = false;
                 unsettled.push_back(s.names[ci]);
             }
+            apply_test_inputs(ci, opt.start, true);
             get_all(c, true);
         }
     }
@@ -306,6 +328,7 @@ RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out) {
                     auto w = watched(ci, "fmi2Set* (inputs)", t);
                     transfer_and_set(comps, c, c.writes, c.step_in);
                 }
+                apply_test_inputs(ci, t, false);
                 if (!step(ci)) break;
                 auto w = watched(ci, "fmi2Get* (outputs)", t_next);
                 get_all(c, false);  // after fmi2Terminated the values are meaningful (FMI 2.0 4.2.4)
@@ -317,6 +340,7 @@ RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out) {
                     auto w = watched(ci, "fmi2Set* (inputs)", t);
                     transfer_and_set(comps, comps[ci], comps[ci].writes, comps[ci].step_in);
                 }
+            for (std::size_t ci = 0; ci < nc; ++ci) apply_test_inputs(ci, t, false);
             for (std::size_t ci = 0; ci < nc; ++ci)
                 if (!step(ci)) break;
             if (!ended_inside_step)

@@ -13,6 +13,8 @@
 
 namespace rotorsim::master {
 
+class TestInputs;  // test_inputs.hpp
+
 enum class Algorithm { GaussSeidel, Jacobi };
 
 struct RunOptions {
@@ -25,6 +27,7 @@ struct RunOptions {
     std::optional<double> step_timeout;  // --step-timeout seconds per FMI call (used by --isolate)
     const std::atomic<bool>* interrupted = nullptr;  // set from a signal handler: stop cleanly
     CallWatch* call_watch = nullptr;  // told of every FMU call: names the call a signal or timeout ends
+    const TestInputs* test_inputs = nullptr;  // --events/--input: values set at each communication point
 };
 
 struct RunResult {

@@ -44,20 +44,7 @@ std::optional<std::pair<std::size_t, std::string>> split_qualified(const Scenari
 }
 
 VarId resolve_name(const Scenario& s, const std::string& q, const std::string& context) {
-    if (!s.is_system) {
-        auto i = find_var(s.fmus[0]->md(), q);
-        if (!i) throw InputError(fmt::format("{}: {}: no variable \"{}\"", s.file, context, q));
-        return {0, *i};
-    }
-    auto sp = split_qualified(s, q);
-    if (!sp)
-        throw InputError(fmt::format("{}: {}: \"{}\" does not start with a component name followed by '.'", s.file,
-                                     context, q));
-    auto i = find_var(s.fmus[sp->first]->md(), sp->second);
-    if (!i)
-        throw InputError(fmt::format("{}: {}: component \"{}\" ({}) has no variable \"{}\"", s.file, context,
-                                     s.names[sp->first], s.fmus[sp->first]->display(), sp->second));
-    return {sp->first, *i};
+    return resolve_variable(s, q, s.file + ": " + context);
 }
 
 void record_outputs(Scenario& s) {
@@ -92,6 +79,22 @@ struct End {
 
 std::string Scenario::qualified(const VarId& v) const {
     return is_system ? names[v.comp] + "." + var(v).name : var(v).name;
+}
+
+VarId resolve_variable(const Scenario& s, const std::string& q, const std::string& where) {
+    if (!s.is_system) {
+        auto i = find_var(s.fmus[0]->md(), q);
+        if (!i) throw InputError(fmt::format("{}: no variable \"{}\"", where, q));
+        return {0, *i};
+    }
+    auto sp = split_qualified(s, q);
+    if (!sp)
+        throw InputError(fmt::format("{}: \"{}\" does not start with a component name followed by '.'", where, q));
+    auto i = find_var(s.fmus[sp->first]->md(), sp->second);
+    if (!i)
+        throw InputError(fmt::format("{}: component \"{}\" ({}) has no variable \"{}\"", where, s.names[sp->first],
+                                     s.fmus[sp->first]->display(), sp->second));
+    return {sp->first, *i};
 }
 
 std::optional<Value> parse_value(const ScalarVariable& v, const std::string& text) {
@@ -361,9 +364,10 @@ void add_set_option(Scenario& s, const std::string& spec) {
     }
 }
 
-void warn_unconnected_inputs(const Scenario& s) {
+void warn_unconnected_inputs(const Scenario& s, const std::vector<VarId>& fed_by_test_inputs) {
     if (!s.is_system) return;  // a single FMU's inputs are the user's to set, or to leave
     std::set<std::pair<std::size_t, std::size_t>> fed;
+    for (const auto& v : fed_by_test_inputs) fed.insert({v.comp, v.var});
     for (const auto& l : s.links) fed.insert({l.dst.comp, l.dst.var});
     for (const auto& [name, target] : s.system_inputs) fed.insert({target.comp, target.var});
     for (const auto& a : s.assignments) fed.insert({a.target.comp, a.target.var});

@@ -66,14 +66,16 @@ Scenario load_fmu_scenario(const std::string& fmu_path, TempDir& tmp);
 // An SSP system: `path` is an .ssd file or an .ssp archive (extracted into `tmp`).
 Scenario load_ssp_scenario(const std::string& path, TempDir& tmp);
 
+// The variable "Comp.var" (system) or "var" (single FMU) names; throws InputError "<where>: <why not>".
+VarId resolve_variable(const Scenario& s, const std::string& name, const std::string& where);
 // "--set Comp.var=value" (system) or "--set var=value" (single FMU). Throws InputError.
 void add_set_option(Scenario& s, const std::string& spec);
 // "--record Comp.var": an extra column (any variable, locals and parameters included).
 void add_record_option(Scenario& s, const std::string& name);
 // Warns, on stderr, of every input that nothing feeds: no connection, no system connector, no
 // .ssv value and no --set (it keeps its start value: a classic silent error). Call it once the
-// --set options are applied.
-void warn_unconnected_inputs(const Scenario& s);
+// --set options are applied. `fed_by_test_inputs`: the variables --events/--input give values.
+void warn_unconnected_inputs(const Scenario& s, const std::vector<VarId>& fed_by_test_inputs = {});
 
 // Parses `text` as a value of the variable's type (XSD lexical forms). nullopt if it is not one.
 std::optional<Value> parse_value(const ScalarVariable& v, const std::string& text);
