@@ -93,6 +93,17 @@ target_compile_definitions(master_cli_tests PRIVATE ${MASTER_TEST_DEFS} ROTORSIM
 add_dependencies(master_cli_tests rotorsim-master master_test_fmus)
 gtest_discover_tests(master_cli_tests TEST_PREFIX "master.cli." DISCOVERY_TIMEOUT 60)
 
+# ---- issue 14's check on a real FMU: a doublet event against the same input as a table ------
+# The Puma's physics is in Puma.fmu; the test links none of it, it only runs the master on the file.
+if(TARGET Puma_fmu)
+  add_executable(master_puma_tests cli/puma_doublet_test.cpp test_support.cpp)
+  target_link_libraries(master_puma_tests PRIVATE PkgConfig::LIBZIP GTest::gtest_main)
+  target_compile_definitions(master_puma_tests PRIVATE ${MASTER_TEST_DEFS}
+    MASTER_TEST_PUMA_FMU="${ROTORSIM_FMU_DIR}/Puma.fmu")
+  add_dependencies(master_puma_tests rotorsim-master Puma_fmu)
+  gtest_discover_tests(master_puma_tests TEST_PREFIX "master.cli." DISCOVERY_TIMEOUT 60)
+endif()
+
 # ---- measuring tool: an FMU with a large modelDescription (not a test) ---------------------
 add_executable(master_make_large_fmu tools/make_large_fmu.cpp test_support.cpp)
 target_link_libraries(master_make_large_fmu PRIVATE PkgConfig::LIBZIP)
