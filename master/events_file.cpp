@@ -1,6 +1,7 @@
 #include "master/events_file.hpp"
 
 #include <cmath>
+#include <exception>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -159,9 +160,13 @@ std::vector<EventSpec> parse_events(const std::string& text, const std::string& 
 
 std::vector<EventSpec> read_events_file(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path + ": cannot read the events file");
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) throw InputError(path + ": cannot read the events file");
+    std::string text;
+    try {  // a folder opens, then fails on the first read (libstdc++ throws from underflow)
+        if (in) text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    } catch (const std::exception&) {
+        in.setstate(std::ios::badbit);
+    }
+    if (!in || in.bad()) throw InputError(path + ": cannot read the events file");
     return parse_events(text, path);
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <fstream>
 #include <iterator>
 #include <set>
@@ -103,9 +104,13 @@ InputTable parse_input_table(const std::string& text, const std::string& display
 
 InputTable read_input_table(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path + ": cannot read the input file");
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) throw InputError(path + ": cannot read the input file");
+    std::string text;
+    try {  // a folder opens, then fails on the first read (libstdc++ throws from underflow)
+        if (in) text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    } catch (const std::exception&) {
+        in.setstate(std::ios::badbit);
+    }
+    if (!in || in.bad()) throw InputError(path + ": cannot read the input file");
     return parse_input_table(text, path);
 }
 
