@@ -28,6 +28,10 @@ add_library(rotorsim_master_core STATIC
   csv_writer.cpp
   csv_compare.cpp
   run_guard.cpp
+  test_signal.cpp
+  events_file.cpp
+  input_table.cpp
+  test_inputs.cpp
   sweep/expression.cpp
   sweep/metrics.cpp
   sweep/variants.cpp

@@ -68,6 +68,9 @@ add_executable(master_unit_tests
   unit/csv_test.cpp
   unit/system_graph_test.cpp
   unit/sweep_test.cpp
+  unit/test_signal_test.cpp
+  unit/events_file_test.cpp
+  unit/input_table_test.cpp
   test_support.cpp)
 target_link_libraries(master_unit_tests PRIVATE rotorsim_master_core PkgConfig::LIBZIP fmt::fmt GTest::gtest_main)
 target_compile_definitions(master_unit_tests PRIVATE ${MASTER_TEST_DEFS})
@@ -84,6 +87,7 @@ add_executable(master_cli_tests
   cli/large_model_test.cpp
   cli/isolate_test.cpp
   cli/sweep_test.cpp
+  cli/test_inputs_test.cpp
   test_support.cpp)
 target_link_libraries(master_cli_tests PRIVATE rotorsim_master_core PkgConfig::LIBZIP fmt::fmt GTest::gtest_main)
 # The large-model test skips its memory bound under the sanitizers (their RSS says nothing).
@@ -93,6 +97,17 @@ if(ROTORSIM_HAVE_MPI)
   target_compile_definitions(master_cli_tests PRIVATE MASTER_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
 gtest_discover_tests(master_cli_tests TEST_PREFIX "master.cli." DISCOVERY_TIMEOUT 60)
+
+# ---- issue 14's check on a real FMU: a doublet event against the same input as a table ------
+# The Puma's physics is in Puma.fmu; the test links none of it, it only runs the master on the file.
+if(TARGET Puma_fmu)
+  add_executable(master_puma_tests cli/puma_doublet_test.cpp test_support.cpp)
+  target_link_libraries(master_puma_tests PRIVATE PkgConfig::LIBZIP GTest::gtest_main)
+  target_compile_definitions(master_puma_tests PRIVATE ${MASTER_TEST_DEFS}
+    MASTER_TEST_PUMA_FMU="${ROTORSIM_FMU_DIR}/Puma.fmu")
+  add_dependencies(master_puma_tests rotorsim-master Puma_fmu)
+  gtest_discover_tests(master_puma_tests TEST_PREFIX "master.cli." DISCOVERY_TIMEOUT 60)
+endif()
 
 # ---- measuring tool: an FMU with a large modelDescription (not a test) ---------------------
 add_executable(master_make_large_fmu tools/make_large_fmu.cpp test_support.cpp)
