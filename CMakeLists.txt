@@ -44,6 +44,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(LibXml2 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)  # rotorsim-master's .mat results
 find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)

@@ -26,11 +26,15 @@ add_library(rotorsim_master_core STATIC
   system_graph.cpp
   cosim.cpp
   csv_writer.cpp
+  mat_writer.cpp
+  output_interval.cpp
+  result_file.cpp
+  record_patterns.cpp
   csv_compare.cpp
   run_guard.cpp
   cli.cpp)
 target_link_libraries(rotorsim_master_core PUBLIC rotorsim_modeldesc rotorsim_fmi2_headers
-  PRIVATE PkgConfig::LIBZIP CLI11::CLI11 fmt::fmt Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE PkgConfig::LIBZIP PkgConfig::MATIO CLI11::CLI11 fmt::fmt Threads::Threads ${CMAKE_DL_LIBS})
 # fmt is used in public headers' implementations only; tests using fmt link it themselves.
 # The schemas at run time: installed next to the binary, or (build tree, CI) the source tree.
 target_compile_definitions(rotorsim_master_core PRIVATE

@@ -15,6 +15,9 @@
 #include "master/cosim.hpp"
 #include "master/csv_compare.hpp"
 #include "master/fmu_instance.hpp"
+#include "master/output_interval.hpp"
+#include "master/record_patterns.hpp"
+#include "master/result_file.hpp"
 #include "master/scenario.hpp"
 #include "master/run_guard.hpp"
 #include "master/temp_dir.hpp"
@@ -32,9 +35,9 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 }
 
 struct RunArgs {
-    std::string file, output, expect, algorithm = "gauss-seidel", extract_limit = "4GiB";
-    std::optional<double> start, stop, step, step_timeout;
-    std::vector<std::string> sets, records;
+    std::string file, output, expect, algorithm = "gauss-seidel", extract_limit = "4GiB", mat_version;
+    std::optional<double> start, stop, step, step_timeout, output_interval;
+    std::vector<std::string> sets, records, records_only;
     double rtol = 1e-6, atol = 1e-9;
     bool log = false, no_progress = false, refuse_loops = false, isolate = false;
 };
@@ -78,6 +81,20 @@ void refuse_output_over_input(const std::string& output, const Scenario& s, cons
                                          in == output ? "the same file" : in));
 }
 
+// The result file's writer options from --output and --mat-version; refuses what does not fit
+// (--output-interval is checked once the step is known).
+ResultFileOptions result_options(const RunArgs& a) {
+    ResultFileOptions r;
+    auto format = result_format(a.output);
+    if (!format)
+        throw UsageError("--output " + a.output + ": unknown result format (the extension must be .csv or .mat)");
+    if (!a.mat_version.empty()) {
+        if (*format != ResultFormat::Mat) throw UsageError("--mat-version applies to a .mat --output only");
+        r.mat_version = a.mat_version == "7.3" ? MatVersion::V73 : MatVersion::V5;
+    }
+    return r;
+}
+
 int do_run(const RunArgs& a) {
     ZipLimits limits;
     auto cap = parse_byte_size(a.extract_limit);
@@ -97,9 +114,10 @@ int do_run(const RunArgs& a) {
     if (!a.isolate)
         for (const auto& f : s.fmus) f->load_library();
     for (const auto& x : a.sets) add_set_option(s, x);
-    for (const auto& x : a.records) add_record_option(s, x);
+    select_columns(s, a.records, a.records_only);
     warn_unconnected_inputs(s);
-    refuse_output_over_input(a.output, s, a.expect);
+    refuse_output_over_input(a.output, s, a.expect);  // before the format: the input is what matters
+    ResultFileOptions result_opt = result_options(a);
 
     RunOptions opt;
     opt.start = a.start ? *a.start : s.start.value_or(0.0);
@@ -118,23 +136,48 @@ int do_run(const RunArgs& a) {
     opt.interrupted = &guard.interrupted();
     opt.call_watch = guard.call_watch();
     step_count(opt.start, opt.stop, opt.step, s.file);  // refuse a bad grid before creating the output
+    if (a.output_interval) {
+        result_opt.steps_per_row = steps_per_output(*a.output_interval, opt.step);
+        result_opt.step = opt.step;
+        if (result_opt.steps_per_row == 0)
+            throw UsageError(fmt::format("--output-interval {}: not a whole multiple of the communication step {}",
+                                         *a.output_interval, opt.step));
+    }
 
-    // Without --output the rows go to stdout, unless they are only needed for --expect.
+    // Without --output the rows go to stdout, unless they are only needed for --expect, which
+    // compares a CSV: a MAT result is accompanied by one in the temporary folder.
     std::string out_path = a.output.empty() ? (a.expect.empty() ? "-" : tmp.path() + "/results.csv") : a.output;
+    std::string expect_csv = out_path;
+    if (!a.expect.empty() && result_format(out_path) == ResultFormat::Mat) {
+        expect_csv = tmp.path() + "/results.csv";
+        result_opt.also_csv = expect_csv;
+    }
     RunResult r;
     {
-        CsvWriter w(out_path);
+        auto w = open_result_file(out_path, result_opt);
         std::vector<std::string> cols;
         for (const auto& c : s.columns) cols.push_back(c.name);
-        w.header(cols);
-        r = run_scenario(s, opt, &w);
-        w.close();
+        w->header(cols);
+        try {
+            r = run_scenario(s, opt, w.get());
+        } catch (...) {
+            // The rows completed before the failure: the last one held back by --output-interval,
+            // all of them for a MAT file, which exists only once closed. The run's error is the
+            // one reported; a failure to save comes first as a warning.
+            try {
+                w->close();
+            } catch (const std::exception& e) {
+                std::fprintf(stderr, "rotorsim-master: warning: %s\n", e.what());
+            }
+            throw;
+        }
+        w->close();
     }
     guard.finished();
     if (r.ended_by_fmu) std::fprintf(stderr, "rotorsim-master: note: %s\n", r.note.c_str());
     if (!a.expect.empty()) {
         std::string shown = a.output.empty() ? "results" : a.output;
-        CompareResult c = compare_csv(read_csv(out_path, shown), read_csv(a.expect), a.rtol, a.atol);
+        CompareResult c = compare_csv(read_csv(expect_csv, shown), read_csv(a.expect), a.rtol, a.atol);
         if (!c.ok) {
             std::fprintf(stderr, "rotorsim-master: %s: %s (expected %s)\n", shown.c_str(), c.message.c_str(),
                          a.expect.c_str());
@@ -165,9 +208,19 @@ int run_cli(int argc, char** argv) {
     run->add_option("--start", ra.start, "start time (default: DefaultExperiment, else 0)");
     run->add_option("--stop", ra.stop, "stop time (default: DefaultExperiment)");
     run->add_option("--step", ra.step, "communication step (default: DefaultExperiment stepSize / rotorsim annotation)");
-    run->add_option("--output,-o", ra.output, "result CSV (default: stdout)");
+    run->add_option("--output,-o", ra.output, "result file: .csv (default: stdout) or .mat (MATLAB MAT-file)");
+    run->add_option("--output-interval", ra.output_interval,
+                    "write a row every DT seconds (a whole multiple of the step) plus the last row")
+        ->check(CLI::PositiveNumber);
+    run->add_option("--mat-version", ra.mat_version, "MAT-file version for a .mat --output: 5 (default) or 7.3")
+        ->check(CLI::IsMember({"5", "7.3"}));
     run->add_option("--set", ra.sets, "Component.variable=value (single FMU: variable=value), repeatable");
-    run->add_option("--record", ra.records, "also record Component.variable (locals, parameters), repeatable");
+    run->add_option("--record", ra.records,
+                    "also record the variables matching PATTERN (a name, or a glob: * ? [...]), repeatable")
+        ->allow_extra_args(false);  // one value per option, and "[ub]" is a glob, not CLI11's list syntax
+    run->add_option("--record-only", ra.records_only,
+                    "record only the columns matching PATTERN (plus any --record), repeatable")
+        ->allow_extra_args(false);
     run->add_option("--algorithm", ra.algorithm, "gauss-seidel (default) or jacobi")
         ->check(CLI::IsMember({"gauss-seidel", "jacobi"}));
     run->add_flag("--log", ra.log, "enable the FMUs' debug logging (all categories)");

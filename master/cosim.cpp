@@ -142,7 +142,7 @@ std::size_t step_count(double start, double stop, double h, const std::string& f
     return static_cast<std::size_t>(rounded);
 }
 
-RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out) {
+RunResult run_scenario(Scenario& s, const RunOptions& opt, ResultWriter* out) {
     // Every call into an FMU is announced to the watch (if any), so that a call that never
     // returns can be named: which FMU, which instance, which call, at what time.
     auto watched = [&](std::size_t ci, const char* call, double t = 0, double h = 0) {

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "master/csv_writer.hpp"
+#include "master/result_writer.hpp"
 #include "master/run_guard.hpp"
 #include "master/scenario.hpp"
 
@@ -34,9 +34,10 @@ struct RunResult {
     std::string note;            // why it ended early, for the user
 };
 
-// Runs `s`, writing one row per communication point to `out` (or none if out is null).
+// Runs `s`, handing one row per communication point to `out` (or none if out is null; decimation
+// by --output-interval is the writer's job, see output_interval.hpp).
 // Throws SimulationError/InputError; rows already written stay in `out`.
-RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out);
+RunResult run_scenario(Scenario& s, const RunOptions& opt, ResultWriter* out);
 
 // Number of steps for [start, stop] with step h; throws InputError naming `file` if
 // stop - start is not a whole number of steps (within 1e-9 relative).

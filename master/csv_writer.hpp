@@ -7,24 +7,26 @@
 #include <string>
 #include <vector>
 
+#include "master/result_writer.hpp"
+
 namespace rotorsim::master {
 
-class CsvWriter {
+class CsvWriter final : public ResultWriter {
 public:
     // `path` "-" (or empty) writes to stdout. Throws std::runtime_error if the file cannot be created.
     explicit CsvWriter(const std::string& path);
-    ~CsvWriter();
+    ~CsvWriter() override;
     CsvWriter(const CsvWriter&) = delete;
     CsvWriter& operator=(const CsvWriter&) = delete;
 
-    void header(const std::vector<std::string>& columns);  // "time" is written first
-    void begin_row(double time);
-    void real(double v);
-    void integer(long v);
-    void text(const std::string& v);
-    void end_row();
-    void close();
-    const std::string& path() const { return path_; }
+    void header(const std::vector<std::string>& columns) override;  // "time" is written first
+    void begin_row(double time) override;
+    void real(double v) override;
+    void integer(long v) override;
+    void text(const std::string& v) override;
+    void end_row() override;
+    void close() override;
+    const std::string& path() const override { return path_; }
 
 private:
     void write_line();

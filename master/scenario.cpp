@@ -378,11 +378,8 @@ void warn_unconnected_inputs(const Scenario& s) {
     }
 }
 
-void add_record_option(Scenario& s, const std::string& name) {
-    VarId v = resolve_name(s, name, "--record " + name);
-    for (const auto& c : s.columns)
-        if (c.var == v && c.name == s.qualified(v)) return;  // already recorded
-    s.columns.push_back({s.qualified(v), v});
+VarId resolve_variable(const Scenario& s, const std::string& name, const std::string& context) {
+    return resolve_name(s, name, context);
 }
 
 }  // namespace rotorsim::master

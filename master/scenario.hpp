@@ -68,8 +68,9 @@ Scenario load_ssp_scenario(const std::string& path, TempDir& tmp);
 
 // "--set Comp.var=value" (system) or "--set var=value" (single FMU). Throws InputError.
 void add_set_option(Scenario& s, const std::string& spec);
-// "--record Comp.var": an extra column (any variable, locals and parameters included).
-void add_record_option(Scenario& s, const std::string& name);
+// The variable "Comp.var" (system) or "var" (single FMU) names; throws InputError saying why there
+// is none, prefixed by "<file>: <context>: ". (--record patterns: record_patterns.hpp.)
+VarId resolve_variable(const Scenario& s, const std::string& name, const std::string& context);
 // Warns, on stderr, of every input that nothing feeds: no connection, no system connector, no
 // .ssv value and no --set (it keeps its start value: a classic silent error). Call it once the
 // --set options are applied.

@@ -9,6 +9,7 @@ packages=(
   libsuitesparse-dev                        # KLU sparse solver
   libxml2-dev libxml2-utils                 # modelDescription / SSP parsing, xmllint schema checks
   libzip-dev                                # FMU and SSP archives
+  libmatio-dev                              # rotorsim-master's MAT-file results
   libcli11-dev libfmt-dev                   # command lines, formatting
   libtomlplusplus-dev                       # vehicle data files (TOML), used header-only
   libgtest-dev libbenchmark-dev             # tests and benchmarks

@@ -67,8 +67,12 @@ add_executable(master_unit_tests
   unit/zip_extract_test.cpp
   unit/csv_test.cpp
   unit/system_graph_test.cpp
+  unit/results_test.cpp
+  mat_read.cpp
   test_support.cpp)
-target_link_libraries(master_unit_tests PRIVATE rotorsim_master_core PkgConfig::LIBZIP fmt::fmt GTest::gtest_main)
+# matio: the result tests read the MAT-files back.
+target_link_libraries(master_unit_tests PRIVATE rotorsim_master_core PkgConfig::LIBZIP PkgConfig::MATIO fmt::fmt
+  GTest::gtest_main)
 target_compile_definitions(master_unit_tests PRIVATE ${MASTER_TEST_DEFS})
 add_dependencies(master_unit_tests master_test_fmus)
 gtest_discover_tests(master_unit_tests TEST_PREFIX "master.unit." DISCOVERY_TIMEOUT 60)
@@ -82,8 +86,11 @@ add_executable(master_cli_tests
   cli/robustness_test.cpp
   cli/large_model_test.cpp
   cli/isolate_test.cpp
+  cli/results_test.cpp
+  mat_read.cpp
   test_support.cpp)
-target_link_libraries(master_cli_tests PRIVATE rotorsim_master_core PkgConfig::LIBZIP fmt::fmt GTest::gtest_main)
+target_link_libraries(master_cli_tests PRIVATE rotorsim_master_core PkgConfig::LIBZIP PkgConfig::MATIO fmt::fmt
+  GTest::gtest_main)
 # The large-model test skips its memory bound under the sanitizers (their RSS says nothing).
 target_compile_definitions(master_cli_tests PRIVATE ${MASTER_TEST_DEFS} ROTORSIM_SANITIZED=$<BOOL:${ROTORSIM_SANITIZE}>)
 add_dependencies(master_cli_tests rotorsim-master master_test_fmus)
