@@ -126,9 +126,11 @@ void MatWriter::header(const std::vector<std::string>& columns) {
         std::string name = mat_variable_name(c);
         auto [it, fresh] = taken.emplace(name, c);
         if (!fresh)
-            throw InputError(fmt::format("{}: column \"{}\": would be MAT variable \"{}\", as {} is (leave one out "
-                                         "with --record-only, or write .csv)",
-                                         path_, c, name, it->second == "time" ? "the time" : "column \"" + it->second + "\""));
+            throw InputError(fmt::format("{}: column \"{}\": MAT variable \"{}\" is {} (leave one out with "
+                                         "--record-only, or write .csv)",
+                                         path_, c, name,
+                                         it->second == "time" ? "reserved for the time"
+                                                              : "taken by column \"" + it->second + "\""));
         Column col;
         col.name = std::move(name);
         columns_.push_back(std::move(col));
@@ -137,12 +139,15 @@ void MatWriter::header(const std::vector<std::string>& columns) {
     if (version_ == MatVersion::V73) {
         file_->mat = Mat_CreateVer(path_.c_str(), nullptr, MAT_FT_MAT73);
         if (!file_->mat) {
-            matio_last_error().clear();
+            // libmatio built without HDF5 refuses 7.3 whatever the path; if v5 works, that was it.
+            const std::string why = matio_reason();
             file_->mat = Mat_CreateVer(path_.c_str(), nullptr, MAT_FT_MAT5);
             if (file_->mat) {
                 version_ = MatVersion::V5;
-                note_ = path_ + ": this libmatio cannot write MAT 7.3 (built without HDF5); written as MAT v5";
-                std::fprintf(stderr, "rotorsim-master: note: %s\n", note_.c_str());
+                std::fprintf(stderr,
+                             "rotorsim-master: note: %s: libmatio could not create a MAT 7.3 file%s (built without "
+                             "HDF5?); written as MAT v5\n",
+                             path_.c_str(), why.c_str());
             }
         }
     } else {

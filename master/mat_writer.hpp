@@ -61,7 +61,6 @@ private:
 
     std::string path_;
     MatVersion version_;
-    std::string note_;
     struct File;
     std::unique_ptr<File> file_;
     std::vector<double> time_;

@@ -114,7 +114,7 @@ TEST(Results, MatVersion73HoldsTheSameValues) {
     auto rm = run_master(sb, {"run", test_fmu("Feedthrough"), "--set", "k=0.3", "-o", "r.mat", "--mat-version", "7.3"});
     ASSERT_EQ(rc.code, 0) << rc.err;
     ASSERT_EQ(rm.code, 0) << rm.err;
-    if (rm.err.find("cannot write MAT 7.3") != std::string::npos) GTEST_SKIP() << rm.err;
+    if (rm.err.find("could not create a MAT 7.3 file") != std::string::npos) GTEST_SKIP() << rm.err;
     EXPECT_EQ(rm.err, "");
     EXPECT_EQ(mat_contents(sb.cwd + "/r.mat").version, 73);
     expect_mat_equals_csv(sb.cwd + "/r.mat", read_text(sb.cwd + "/r.csv"));
@@ -132,6 +132,18 @@ TEST(Results, AFailingRunLeavesAMatFileWithTheRowsBeforeTheFailure) {
     EXPECT_EQ(mat_doubles(mat, "time"), (std::vector<double>{0, 0.1, 0.2, 0.30000000000000004}));
     EXPECT_EQ(mat_doubles(mat, "y"), (std::vector<double>{0, 0.1, 0.2, 0.30000000000000004}));
     EXPECT_TRUE(Sandbox::listing(sb.tmp).empty());
+}
+
+TEST(Results, AWorkerCrashUnderIsolateLeavesAMatFileWithTheRowsBeforeIt) {
+    Sandbox sb;
+    auto r = run_master(sb, {"run", test_fmu("Crashing"), "--isolate", "--stop", "1", "--step", "0.1", "-o", "out.mat"});
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.err.find("the worker process died"), std::string::npos) << r.err;
+    const std::string mat = sb.cwd + "/out.mat";
+    auto t = mat_doubles(mat, "time");
+    ASSERT_EQ(t.size(), 6u);  // 0, 0.1, ..., 0.5: the crash is in the step from 0.5
+    EXPECT_EQ(t.back(), 0.5);
+    EXPECT_EQ(mat_doubles(mat, "y"), t);
 }
 
 TEST(Results, AnInterruptedRunLeavesAMatFileWithTheRowsCompleted) {
@@ -179,6 +191,29 @@ TEST(Results, ExpectComparesTheRowsOfAMatRun) {
     EXPECT_EQ(mat_doubles(sb.cwd + "/r.mat", "x").back(), 2);
     EXPECT_EQ(Sandbox::listing(sb.cwd), (std::vector<std::string>{"r.mat", "ref.csv"}));
     EXPECT_TRUE(Sandbox::listing(sb.tmp).empty());
+}
+
+TEST(Results, ColumnsThatWouldShareAMatVariableAreRefusedBeforeTheFileExists) {
+    Sandbox sb;
+    // Components "P.Q" and "P_Q": "P.Q.x" and "P_Q.x" both become P_Q_x.
+    std::string ssd = kSystem;
+    for (auto [from, to] : {std::pair{"\"A\"", "\"P.Q\""}, std::pair{"\"B\"", "\"P_Q\""}})
+        while (ssd.find(from) != std::string::npos) ssd = replace(ssd, from, to);
+    fs::create_directories(sb.files + "/resources");
+    fs::copy_file(test_fmu("Feedthrough"), sb.files + "/resources/Feedthrough.fmu");
+    write_text(sb.files + "/pq.ssd", ssd);
+    auto r = run_master(sb, {"run", sb.files + "/pq.ssd", "-o", "out.mat"});
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.err.find("rotorsim-master: out.mat: column \"P_Q.y\": MAT variable \"P_Q_y\" is taken by column "
+                         "\"P.Q.y\" (leave one out with --record-only, or write .csv)\n"),
+              std::string::npos)
+        << r.err;
+    EXPECT_TRUE(Sandbox::listing(sb.cwd).empty());
+    // Leaving one component's columns out, it runs; CSV never minds.
+    r = run_master(sb, {"run", sb.files + "/pq.ssd", "-o", "out.mat", "--record-only", "P_Q.*"});
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(mat_doubles(sb.cwd + "/out.mat", "P_Q_y").size(), 11u);
+    EXPECT_EQ(run_master(sb, {"run", sb.files + "/pq.ssd", "-o", "out.csv"}).code, 0);
 }
 
 TEST(Results, UnknownExtensionsAndMisplacedMatVersionAreUsageErrors) {

@@ -170,10 +170,10 @@ TEST_F(MatFile, NamesThatCollideAreRefusedBeforeTheFileExists) {
             w.header(cols);
             FAIL() << "accepted " << cols[0] << ", " << cols[1];
         } catch (const InputError& e) {
-            const std::string other = cols[1] == "time" ? "the time" : "column \"a.b\"";
-            EXPECT_EQ(std::string(e.what()), path + ": column \"" + cols[1] + "\": would be MAT variable \"" +
-                                                 mat_variable_name(cols[1]) + "\", as " + other +
-                                                 " is (leave one out with --record-only, or write .csv)");
+            const std::string why = cols[1] == "time" ? "reserved for the time" : "taken by column \"a.b\"";
+            EXPECT_EQ(std::string(e.what()), path + ": column \"" + cols[1] + "\": MAT variable \"" +
+                                                 mat_variable_name(cols[1]) + "\" is " + why +
+                                                 " (leave one out with --record-only, or write .csv)");
         }
         EXPECT_FALSE(std::filesystem::exists(path));
     }
