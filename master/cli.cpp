@@ -161,9 +161,9 @@ int do_run(const RunArgs& a) {
         try {
             r = run_scenario(s, opt, w.get());
         } catch (...) {
-            // The rows completed before the failure: the last one held back by --output-interval,
-            // all of them for a MAT file, which exists only once closed. The run's error is the
-            // one reported; a failure to save comes first as a warning.
+            // Save the rows completed before the failure: the last one, held back by
+            // --output-interval, and for a MAT file all of them (its variables are written by
+            // close()). The run's error is the one reported; a failure to save comes first, as a warning.
             try {
                 w->close();
             } catch (const std::exception& e) {

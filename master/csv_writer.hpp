@@ -26,7 +26,7 @@ public:
     void text(const std::string& v) override;
     void end_row() override;
     void close() override;
-    const std::string& path() const override { return path_; }
+    const std::string& path() const { return path_; }
 
 private:
     void write_line();

@@ -43,7 +43,7 @@ public:
     void text(const std::string& v) override;
     void end_row() override;
     void close() override;  // writes every completed row, then fsyncs the file
-    const std::string& path() const override { return path_; }
+    const std::string& path() const { return path_; }
 
     // The version written: V5 when V73 was asked for but this libmatio has no HDF5 support (a
     // note on stderr says so).

@@ -31,7 +31,6 @@ public:
     void text(const std::string& v) override { row_.emplace_back(v); }
     void end_row() override;
     void close() override;  // passes on the held row first, then closes the file
-    const std::string& path() const override { return inner_->path(); }
 
 private:
     using Row = std::vector<std::variant<double, long, std::string>>;

@@ -37,7 +37,6 @@ public:
             }
         if (first) std::rethrow_exception(first);
     }
-    const std::string& path() const override { return a_->path(); }
 
 private:
     std::unique_ptr<ResultWriter> a_, b_;

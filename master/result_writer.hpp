@@ -19,7 +19,6 @@ public:
     virtual void text(const std::string& v) = 0;
     virtual void end_row() = 0;
     virtual void close() = 0;  // idempotent
-    virtual const std::string& path() const = 0;
 };
 
 }  // namespace rotorsim::master

@@ -20,7 +20,6 @@ namespace {
 struct Recorder final : ResultWriter {
     std::vector<std::string>* rows;
     bool* closed;
-    std::string path_ = "recorder";
     Recorder(std::vector<std::string>* r, bool* c) : rows(r), closed(c) {}
     void header(const std::vector<std::string>&) override {}
     void begin_row(double t) override { rows->push_back(std::to_string(t)); }
@@ -29,7 +28,6 @@ struct Recorder final : ResultWriter {
     void text(const std::string& v) override { rows->back() += " s" + v; }
     void end_row() override { rows->back() += ";"; }
     void close() override { *closed = true; }
-    const std::string& path() const override { return path_; }
 };
 
 void feed(ResultWriter& w, double t) {
