@@ -73,7 +73,9 @@ void expect_mat_equals_csv(const std::string& mat, const std::string& csv_text) 
     for (std::size_t c = 0; c < header.size(); ++c) {
         const std::string name = c == 0 ? "time" : rotorsim::master::mat_variable_name(header[c]);
         // v5 keeps the column order; v7.3 (HDF5) lists a file's variables sorted by name.
-        if (contents.version == 5) EXPECT_EQ(contents.names[c], name);
+        if (contents.version == 5) {
+            EXPECT_EQ(contents.names[c], name);
+        }
         if (rows[1][c].front() == '"') {
             auto values = mat_strings(mat, name);
             ASSERT_EQ(values.size(), rows.size() - 1) << name;
