@@ -26,6 +26,10 @@ add_library(rotorsim_master_core STATIC
   system_graph.cpp
   cosim.cpp
   csv_writer.cpp
+  mat_writer.cpp
+  output_interval.cpp
+  result_file.cpp
+  record_patterns.cpp
   csv_compare.cpp
   run_guard.cpp
   test_signal.cpp
@@ -40,7 +44,7 @@ add_library(rotorsim_master_core STATIC
   sweep/mpi_sweep.cpp
   cli.cpp)
 target_link_libraries(rotorsim_master_core PUBLIC rotorsim_modeldesc rotorsim_fmi2_headers
-  PRIVATE PkgConfig::LIBZIP CLI11::CLI11 fmt::fmt Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE PkgConfig::LIBZIP PkgConfig::MATIO CLI11::CLI11 fmt::fmt Threads::Threads ${CMAKE_DL_LIBS})
 # `sweep` under mpirun (master/sweep/mpi_sweep.hpp): with Open MPI when it is installed, absent
 # otherwise. Not in sanitizer or fuzz builds: Open MPI's own allocations at MPI_Init are reported
 # as leaks there, and nothing of the sweep's MPI part parses untrusted input.
