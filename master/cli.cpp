@@ -224,7 +224,6 @@ int run_cli(int argc, char** argv) {
     run->add_option("--mat-version", ra.mat_version, "MAT-file version for a .mat --output: 5 (default) or 7.3")
         ->check(CLI::IsMember({"5", "7.3"}));
     run->add_option("--set", ra.sets, "Component.variable=value (single FMU: variable=value), repeatable");
-    run->add_option("--record", ra.records, "also record Component.variable (locals, parameters), repeatable");
     run->add_option("--events", ra.events, "test inputs: an events file (at T set|step|ramp|doublet|3211|sweep ...), "
                                            "repeatable");
     run->add_option("--input", ra.input, "test inputs: a CSV table, first column time, then variables");

@@ -75,7 +75,7 @@ void select_columns(Scenario& s, const std::vector<std::string>& record, const s
         if (p.exact_hit || p.glob_hit) continue;
         const std::string context = p.option + " " + p.text;
         // An exact name: the resolver's words say why it names nothing (no such component, ...).
-        if (!has_glob(p.text)) resolve_variable(s, p.text, context);
+        if (!has_glob(p.text)) resolve_variable(s, p.text, s.file + ": " + context);
         throw InputError(fmt::format("{}: {}: matches no variable", s.file, context));
     }
     s.columns = std::move(columns);

@@ -382,8 +382,4 @@ void warn_unconnected_inputs(const Scenario& s, const std::vector<VarId>& fed_by
     }
 }
 
-VarId resolve_variable(const Scenario& s, const std::string& name, const std::string& context) {
-    return resolve_name(s, name, context);
-}
-
 }  // namespace rotorsim::master

@@ -66,13 +66,11 @@ Scenario load_fmu_scenario(const std::string& fmu_path, TempDir& tmp);
 // An SSP system: `path` is an .ssd file or an .ssp archive (extracted into `tmp`).
 Scenario load_ssp_scenario(const std::string& path, TempDir& tmp);
 
-// The variable "Comp.var" (system) or "var" (single FMU) names; throws InputError "<where>: <why not>".
+// The variable "Comp.var" (system) or "var" (single FMU) names; throws InputError "<where>: <why not>"
+// (`where` usually "<file>: <option or line>"). (--record patterns: record_patterns.hpp.)
 VarId resolve_variable(const Scenario& s, const std::string& name, const std::string& where);
 // "--set Comp.var=value" (system) or "--set var=value" (single FMU). Throws InputError.
 void add_set_option(Scenario& s, const std::string& spec);
-// The variable "Comp.var" (system) or "var" (single FMU) names; throws InputError saying why there
-// is none, prefixed by "<file>: <context>: ". (--record patterns: record_patterns.hpp.)
-VarId resolve_variable(const Scenario& s, const std::string& name, const std::string& context);
 // Warns, on stderr, of every input that nothing feeds: no connection, no system connector, no
 // .ssv value and no --set (it keeps its start value: a classic silent error). Call it once the
 // --set options are applied. `fed_by_test_inputs`: the variables --events/--input give values.
