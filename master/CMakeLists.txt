@@ -25,6 +25,9 @@ add_library(rotorsim_master_core STATIC
   scenario.cpp
   system_graph.cpp
   cosim.cpp
+  stepping/loop_solver.cpp
+  stepping/loop_group.cpp
+  stepping/variable_step.cpp
   csv_writer.cpp
   csv_compare.cpp
   run_guard.cpp

@@ -37,7 +37,31 @@ struct RunArgs {
     std::vector<std::string> sets, records;
     double rtol = 1e-6, atol = 1e-9;
     bool log = false, no_progress = false, refuse_loops = false, isolate = false;
+    std::string loops = "iterate", loop_solver = "newton";
+    double loop_tolerance = 1e-10, relaxation = 1.0;
+    int loop_max_iterations = 100;
+    std::vector<std::string> rates;
+    bool extrapolate = false, variable_step = false;
+    double tolerance = 1e-6;
+    std::optional<double> min_step, max_step;
 };
+
+// "--rate Comp=K": component Comp steps every K base steps (K a whole number >= 1).
+std::pair<std::string, long> parse_rate(const std::string& spec) {
+    auto eq = spec.rfind('=');
+    if (eq == std::string::npos || eq == 0) throw UsageError("--rate " + spec + ": expected Component=K");
+    std::string k = spec.substr(eq + 1);
+    std::size_t used = 0;
+    long v = 0;
+    try {
+        v = std::stol(k, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used == 0 || used != k.size() || v < 1)
+        throw UsageError("--rate " + spec + ": K must be a whole number of base steps >= 1");
+    return {spec.substr(0, eq), v};
+}
 
 // "4GiB", "100M", "1.5 G", "65536": a byte count with an optional binary-multiple suffix.
 std::optional<std::uint64_t> parse_byte_size(const std::string& text) {
@@ -113,11 +137,25 @@ int do_run(const RunArgs& a) {
     opt.log_debug = a.log;
     opt.progress = !a.no_progress && isatty(STDERR_FILENO);
     opt.refuse_loops = a.refuse_loops;
+    opt.loops = a.loops == "delay" ? LoopMode::Delay : LoopMode::Iterate;
+    opt.loop.method = a.loop_solver == "fixed-point" ? stepping::LoopMethod::FixedPoint : stepping::LoopMethod::Newton;
+    opt.loop.tolerance = a.loop_tolerance;
+    opt.loop.max_iterations = a.loop_max_iterations;
+    opt.loop.relaxation = a.relaxation;
+    for (const auto& r : a.rates) opt.rates.push_back(parse_rate(r));
+    opt.extrapolate = a.extrapolate;
+    opt.variable_step = a.variable_step;
+    opt.tolerance = a.tolerance;
+    opt.min_step = a.min_step;
+    opt.max_step = a.max_step;
+    if (a.variable_step && opt.min_step && opt.max_step && *opt.min_step > *opt.max_step)
+        throw UsageError("--min-step is larger than --max-step");
     opt.isolate = a.isolate;
     opt.step_timeout = a.step_timeout;
     opt.interrupted = &guard.interrupted();
     opt.call_watch = guard.call_watch();
-    step_count(opt.start, opt.stop, opt.step, s.file);  // refuse a bad grid before creating the output
+    // Refuse a bad grid before creating the output (a variable step needs none, unless it falls back).
+    if (!a.variable_step || !cannot_vary_step(s).empty()) step_count(opt.start, opt.stop, opt.step, s.file);
 
     // Without --output the rows go to stdout, unless they are only needed for --expect.
     std::string out_path = a.output.empty() ? (a.expect.empty() ? "-" : tmp.path() + "/results.csv") : a.output;
@@ -175,6 +213,30 @@ int run_cli(int argc, char** argv) {
     run->add_option("--rtol", ra.rtol, "relative tolerance for --expect (default 1e-6)");
     run->add_option("--atol", ra.atol, "absolute tolerance for --expect (default 1e-9)");
     run->add_flag("--refuse-loops", ra.refuse_loops, "fail on an algebraic loop instead of running it with a delay");
+    run->add_option("--loops", ra.loops,
+                    "algebraic loops: iterate (default: solved at initialization and, with FMU state, at every step) "
+                    "or delay (one-step delay)")
+        ->check(CLI::IsMember({"iterate", "delay"}));
+    run->add_option("--loop-solver", ra.loop_solver, "newton (default, finite-difference Jacobian) or fixed-point")
+        ->check(CLI::IsMember({"newton", "fixed-point"}));
+    run->add_option("--loop-tolerance", ra.loop_tolerance,
+                    "loop converged when |G(u)-u| <= tol*max(1,|u|) for every loop input (default 1e-10)")
+        ->check(CLI::PositiveNumber);
+    run->add_option("--loop-max-iterations", ra.loop_max_iterations, "iterations per loop solve (default 100)")
+        ->check(CLI::Range(1, 100000));
+    run->add_option("--relaxation", ra.relaxation, "fixed-point relaxation factor in (0, 2) (default 1)")
+        ->check(CLI::Range(1e-6, 2.0));
+    run->add_option("--rate", ra.rates, "Component=K: the component steps every K base steps (multirate), repeatable");
+    run->add_flag("--extrapolate", ra.extrapolate,
+                  "multirate: slower components' Real outputs extrapolated linearly between their steps (default: held)");
+    run->add_flag("--variable-step", ra.variable_step,
+                  "variable communication step with step-doubling error control (--step is the first step)");
+    run->add_option("--tolerance", ra.tolerance, "--variable-step: error tolerance (default 1e-6)")
+        ->check(CLI::PositiveNumber);
+    run->add_option("--min-step", ra.min_step, "--variable-step: smallest step (default step*1e-6)")
+        ->check(CLI::PositiveNumber);
+    run->add_option("--max-step", ra.max_step, "--variable-step: largest step (default stop-start)")
+        ->check(CLI::PositiveNumber);
     run->add_flag("--no-progress", ra.no_progress, "no progress line on stderr");
     run->add_option("--extract-limit", ra.extract_limit,
                     "most bytes all FMU/SSP archives of the run may unpack to, together (default 4GiB)");

@@ -9,104 +9,15 @@
 #include <fmt/format.h>
 
 #include "master/fmu_instance.hpp"
+#include "master/stepping/exchange.hpp"
+#include "master/stepping/loop_group.hpp"
+#include "master/stepping/multirate.hpp"
+#include "master/stepping/variable_step.hpp"
 #include "master/system_graph.hpp"
 
 namespace rotorsim::master {
+using namespace stepping;
 namespace {
-
-enum Kind { kReal = 0, kInt = 1, kBool = 2, kStr = 3 };
-
-Kind kind_of(const std::string& type) {
-    if (type == "Real") return kReal;
-    if (type == "Boolean") return kBool;
-    if (type == "String") return kStr;
-    return kInt;  // Integer and Enumeration travel as fmi2Integer
-}
-
-struct Slot {
-    Kind kind = kReal;
-    std::size_t pos = 0;
-};
-
-// Values of one component exchanged in one direction, grouped by base type so each exchange is
-// at most four fmi2Get/fmi2Set calls per component, whatever the number of connections.
-struct Buffer {
-    std::vector<fmi2ValueReference> vr[4];
-    std::vector<double> r;
-    std::vector<int> i, b;
-    std::vector<std::string> s;
-
-    Slot add(Kind k, fmi2ValueReference ref) {
-        vr[k].push_back(ref);
-        switch (k) {
-        case kReal: r.push_back(0); break;
-        case kInt: i.push_back(0); break;
-        case kBool: b.push_back(0); break;
-        case kStr: s.emplace_back(); break;
-        }
-        return {k, vr[k].size() - 1};
-    }
-};
-
-struct Transfer {
-    std::size_t src_comp;
-    Slot src, dst;
-    double factor, offset;
-};
-
-struct Comp {
-    std::unique_ptr<Instance> inst;
-    Buffer reads;                    // link sources first, then recorded-only variables
-    std::size_t n_link_reads[4]{};   // prefix of reads that may be read in initialization mode
-    std::map<std::size_t, Slot> read_slot;  // var index -> slot in reads
-    Buffer writes;                   // inputs fed by step links
-    std::vector<Transfer> step_in;
-    Buffer init_writes;              // step links and parameter links, for initialization mode
-    std::vector<Transfer> init_in;
-};
-
-void get_all(Comp& c, bool init_mode) {
-    auto& rd = c.reads;
-    auto n = [&](Kind k) { return init_mode ? c.n_link_reads[k] : rd.vr[k].size(); };
-    c.inst->get_real(rd.vr[kReal].data(), n(kReal), rd.r.data());
-    c.inst->get_integer(rd.vr[kInt].data(), n(kInt), rd.i.data());
-    c.inst->get_boolean(rd.vr[kBool].data(), n(kBool), rd.b.data());
-    c.inst->get_string(rd.vr[kStr].data(), n(kStr), rd.s.data());
-}
-
-// Copies source values into `buf` (returns whether anything changed) and sets them.
-bool transfer_and_set(std::vector<Comp>& comps, Comp& c, Buffer& buf, const std::vector<Transfer>& in) {
-    bool changed = false;
-    for (const auto& t : in) {
-        const Buffer& src = comps[t.src_comp].reads;
-        switch (t.dst.kind) {
-        case kReal: {
-            double v = t.factor * src.r[t.src.pos] + t.offset;
-            // NaN == NaN here: a NaN that stays NaN has settled (it is reported elsewhere).
-            changed |= buf.r[t.dst.pos] != v && !(std::isnan(v) && std::isnan(buf.r[t.dst.pos]));
-            buf.r[t.dst.pos] = v;
-            break;
-        }
-        case kInt:
-            changed |= buf.i[t.dst.pos] != src.i[t.src.pos];
-            buf.i[t.dst.pos] = src.i[t.src.pos];
-            break;
-        case kBool:
-            changed |= buf.b[t.dst.pos] != src.b[t.src.pos];
-            buf.b[t.dst.pos] = src.b[t.src.pos];
-            break;
-        case kStr:
-            changed |= buf.s[t.dst.pos] != src.s[t.src.pos];
-            buf.s[t.dst.pos] = src.s[t.src.pos];
-            break;
-        }
-    }
-    c.inst->set_real(buf.vr[kReal].data(), buf.vr[kReal].size(), buf.r.data());
-    c.inst->set_integer(buf.vr[kInt].data(), buf.vr[kInt].size(), buf.i.data());
-    c.inst->set_boolean(buf.vr[kBool].data(), buf.vr[kBool].size(), buf.b.data());
-    c.inst->set_string(buf.vr[kStr].data(), buf.vr[kStr].size(), buf.s.data());
-    return changed;
-}
 
 void set_value(Instance& inst, const ScalarVariable& v, const Value& val) {
     fmi2ValueReference vr = v.value_reference;
@@ -142,26 +53,74 @@ std::size_t step_count(double start, double stop, double h, const std::string& f
     return static_cast<std::size_t>(rounded);
 }
 
+std::vector<std::string> cannot_vary_step(const Scenario& s) {
+    std::vector<std::string> missing;
+    for (std::size_t c = 0; c < s.fmus.size(); ++c) {
+        const auto& cs = s.fmus[c]->md().co_simulation;
+        if (!cs || !cs->can_handle_variable_step || !cs->can_get_and_set_state) missing.push_back(s.names[c]);
+    }
+    return missing;
+}
+
 RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out) {
     // Every call into an FMU is announced to the watch (if any), so that a call that never
     // returns can be named: which FMU, which instance, which call, at what time.
-    auto watched = [&](std::size_t ci, const char* call, double t = 0, double h = 0) {
-        return WatchedCall(opt.call_watch, s.fmus[ci].get(), &s.names[ci], call, t, h);
-    };
-    const std::size_t nsteps = step_count(opt.start, opt.stop, opt.step, s.file);
+    const Watcher watched{opt.call_watch, &s};
     const std::size_t nc = s.fmus.size();
+
+    // --variable-step needs every FMU to take steps of any size and to roll back a step.
+    bool variable = opt.variable_step;
+    if (variable) {
+        std::vector<std::string> missing = cannot_vary_step(s);
+        if (!missing.empty()) {
+            std::fprintf(stderr,
+                         "rotorsim-master: note: %s: --variable-step needs canHandleVariableCommunicationStepSize and "
+                         "canGetAndSetFMUstate on every FMU (not %s): running with the fixed step %g\n",
+                         s.file.c_str(), join(missing, ", ").c_str(), opt.step);
+            variable = false;
+        }
+    }
+    const std::size_t nsteps = variable ? 0 : step_count(opt.start, opt.stop, opt.step, s.file);
+
+    // Multirate: each component's step as a whole number of base steps.
+    std::vector<std::size_t> rate(nc, 1);
+    for (const auto& [name, k] : opt.rates) {
+        auto it = std::find(s.names.begin(), s.names.end(), name);
+        if (it == s.names.end())
+            throw InputError(fmt::format("{}: --rate {}={}: no component named \"{}\" (components: {})", s.file, name,
+                                         k, name, join(s.names, ", ")));
+        if (k < 1) throw InputError(fmt::format("{}: --rate {}={}: not a whole number of base steps >= 1", s.file, name, k));
+        rate[static_cast<std::size_t>(it - s.names.begin())] = static_cast<std::size_t>(k);
+    }
+    const bool multirate = std::any_of(rate.begin(), rate.end(), [](std::size_t k) { return k > 1; });
+    if (multirate && variable)
+        throw InputError(s.file + ": --rate: multirate stepping needs the fixed base step (not --variable-step)");
+    for (std::size_t c = 0; c < nc; ++c)
+        if (rate[c] > 1) {
+            if (nsteps % rate[c] != 0)
+                throw InputError(fmt::format("{}: --rate {}={}: the run has {} base steps, not a whole number of {}'s "
+                                             "steps of {} base steps",
+                                             s.file, s.names[c], rate[c], nsteps, s.names[c], rate[c]));
+            const auto& cs = s.fmus[c]->md().co_simulation;
+            if (cs && !cs->can_handle_variable_step && nsteps != rate[c])
+                std::fprintf(stderr, "rotorsim-master: warning: %s: %s steps %zu base steps at a time; its FMU does not "
+                                     "declare canHandleVariableCommunicationStepSize (its steps are all equal)\n",
+                             s.file.c_str(), s.names[c].c_str(), rate[c]);
+        }
 
     std::vector<const ModelDescription*> mds;
     for (const auto& f : s.fmus) mds.push_back(&f->md());
     SystemGraph graph = analyse_system(mds, s.names, s.links);
+    const bool iterate_loops = opt.loops == LoopMode::Iterate;
     for (const auto& loop : graph.loops) {
         std::string msg = fmt::format("{}: algebraic loop (direct feedthrough in a cycle): {} -> {}", s.file,
                                       join(loop, " -> "), loop.front());
         if (opt.refuse_loops) throw InputError(msg + " (refused by --refuse-loops)");
-        std::fprintf(stderr,
-                     "rotorsim-master: warning: %s; it is run without iteration, so the loop carries a one-step "
-                     "delay\n",
-                     msg.c_str());
+        if (!iterate_loops)
+            std::fprintf(stderr,
+                         "rotorsim-master: warning: %s; it is run without iteration, so the loop carries a one-step "
+                         "delay\n",
+                         msg.c_str());
     }
 
     std::vector<Comp> comps(nc);
@@ -180,6 +139,7 @@ RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out) {
         const ScalarVariable& v = s.var(col.var);
         c.read_slot[col.var.var] = c.reads.add(kind_of(v.type), v.value_reference);
     }
+    // One transfer per link, in link order (find_loop_groups counts them the same way).
     for (const auto& l : s.links) {
         Comp& c = comps[l.dst.comp];
         const ScalarVariable& v = s.var(l.dst);
@@ -190,6 +150,40 @@ RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out) {
     }
     std::vector<std::pair<std::size_t, Slot>> column_slots;
     for (const auto& col : s.columns) column_slots.push_back({col.var.comp, comps[col.var.comp].read_slot.at(col.var.var)});
+
+    // Algebraic loops solved by iteration (--loops iterate, the default): which components form
+    // each block, and whether the steps can be repeated (loop_solver.hpp says why they must be).
+    std::vector<LoopGroup> groups;
+    std::vector<int> group_of(nc, -1);  // component -> index into groups, for iterated blocks
+    if (iterate_loops && !graph.loops.empty()) {
+        groups = find_loop_groups(s, graph, comps);
+        for (std::size_t gi = 0; gi < groups.size(); ++gi) {
+            LoopGroup& g = groups[gi];
+            for (std::size_t m : g.members) {
+                group_of[m] = static_cast<int>(gi);
+                if (rate[m] != 1)
+                    throw InputError(fmt::format("{}: --rate {}={}: {} is on an algebraic loop ({}), which is solved "
+                                                 "over the base step: it must step at the base rate",
+                                                 s.file, s.names[m], rate[m], s.names[m], g.loops.front()));
+            }
+            for (const auto& path : g.loops) {
+                if (g.iterate_steps)
+                    std::fprintf(stderr,
+                                 "rotorsim-master: note: %s: algebraic loop (direct feedthrough in a cycle): %s; solved "
+                                 "by %s iteration at initialization and at every step (the step repeated from "
+                                 "fmi2SetFMUstate)\n",
+                                 s.file.c_str(), path.c_str(),
+                                 opt.loop.method == LoopMethod::Newton ? "Newton" : "fixed-point");
+                else
+                    std::fprintf(stderr,
+                                 "rotorsim-master: warning: %s: algebraic loop (direct feedthrough in a cycle): %s; it "
+                                 "is run without iteration in the steps, so the loop carries a one-step delay (%s "
+                                 "cannot get and set its FMU state: canGetAndSetFMUstate); it is solved at "
+                                 "initialization\n",
+                                 s.file.c_str(), path.c_str(), join(g.no_state, ", ").c_str());
+            }
+        }
+    }
 
     auto write_row = [&](double t) {
         if (!out) return;
@@ -215,6 +209,9 @@ RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out) {
         auto w = watched(c, "fmi2Instantiate", opt.start);
         comps[c].inst =
             make_instance(*s.fmus[c], s.names[c], {opt.log_debug, opt.isolate, opt.step_timeout, opt.interrupted});
+        // A step may be repeated from a state saved at its start: tell the FMU (noSetFMUStatePriorToCurrentPoint).
+        if (variable || (group_of[c] >= 0 && groups[static_cast<std::size_t>(group_of[c])].iterate_steps))
+            comps[c].inst->allow_rollback(true);
     }
     for (const auto& a : s.assignments)
         if (s.var(a.target).causality != "input") {
@@ -240,7 +237,9 @@ RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out) {
     // mode). Without a cycle one pass in data-flow order settles every value and a second one
     // confirms it; a cycle of components (A feeds B, B feeds A) needs more, even without an
     // algebraic loop: one pass in declaration order would hand an input fed by a later component
-    // the 0 of an empty buffer instead of that component's initial output.
+    // the 0 of an empty buffer instead of that component's initial output. An iterated algebraic
+    // loop is solved as one block in each pass (its members' inputs from one another are the
+    // solver's; only their other inputs count for "settled").
     const int max_passes = 50;
     bool settled = false;
     std::vector<std::string> unsettled;
@@ -250,11 +249,29 @@ RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out) {
         for (std::size_t ci : graph.order) {
             Comp& c = comps[ci];
             auto w = watched(ci, "initialization exchange (fmi2Set*/fmi2Get*)", opt.start);
-            if (!c.init_in.empty() && transfer_and_set(comps, c, c.init_writes, c.init_in)) {
-                settled = false;
-                unsettled.push_back(s.names[ci]);
+            if (group_of[ci] < 0) {
+                if (!c.init_in.empty() && transfer_and_set(comps, c, c.init_writes, c.init_in)) {
+                    settled = false;
+                    unsettled.push_back(s.names[ci]);
+                }
+                get_all(c, true);
+                continue;
             }
-            get_all(c, true);
+            LoopGroup& g = groups[static_cast<std::size_t>(group_of[ci])];
+            if (ci != g.members.front()) continue;  // the block is solved at its first member
+            for (std::size_t m : g.members) {
+                Comp& mc = comps[m];
+                Buffer before = mc.init_writes;
+                transfer(comps, mc.init_writes, mc.init_in);
+                Buffer after = mc.init_writes;
+                for (const auto& k : g.init_unknowns)
+                    if (k.comp == m) after.r[mc.init_in[k.transfer].dst.pos] = before.r[mc.init_in[k.transfer].dst.pos];
+                if (pass > 0 && (after.r != before.r || after.i != before.i || after.b != before.b || after.s != before.s)) {
+                    settled = false;
+                    unsettled.push_back(s.names[m]);
+                }
+            }
+            solve_group_at_init(g, comps, opt.loop, watched, s.file, opt.start);
         }
     }
     if (!settled)
@@ -271,37 +288,84 @@ RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out) {
         get_all(comps[c], false);
     }
 
+    // Components slower than the base step: what the others see of them between their points.
+    std::vector<std::unique_ptr<RateHold>> held(nc);
+    for (std::size_t c = 0; c < nc; ++c)
+        if (rate[c] > 1) held[c] = std::make_unique<RateHold>(rate[c], comps[c].reads, opt.start);
+
     RunResult result;
     write_row(opt.start);
     result.end_time = opt.start;
 
-    const bool tty_progress = opt.progress;
-    auto last_progress = std::chrono::steady_clock::now();
-    bool progress_shown = false;
-    for (std::size_t i = 0; i < nsteps; ++i) {
-        check_interrupt();
-        // Both ends from the grid: h_i = t_{i+1} - t_i keeps every point exactly t0 + i*h.
-        const double t = opt.start + static_cast<double>(i) * opt.step;
-        const double t_next = (i + 1 == nsteps) ? opt.stop : opt.start + static_cast<double>(i + 1) * opt.step;
-        const double h = t_next - t;
-        // An FMU may end the simulation in this step (fmi2Discard + fmi2Terminated). If it got to
-        // the end of the step (fmi2LastSuccessfulTime = t + h, as the Reference FMU Stair does at
-        // t = 9), the step is complete: the others finish it too and its row is written, as
-        // fmusim and FMPy do. If it stopped inside the step, the last complete row stays the last.
-        const Instance* ended = nullptr;
-        bool ended_inside_step = false;
-        auto step = [&](std::size_t ci) {
+    // ---- One communication step [t, t_next] of the whole system (base step `i` on the fixed
+    // grid). Leaves every component's reads at t_next (slower components: what is visible at
+    // t_next). An FMU may end the simulation in this step (fmi2Discard + fmi2Terminated). If it
+    // got to the end of its step (fmi2LastSuccessfulTime = its step's end, as the Reference FMU
+    // Stair does at t = 9), the step is complete: the others finish it too and its row is
+    // written, as fmusim and FMPy do. If it stopped inside the step, the last complete row
+    // stays the last.
+    const Instance* ended = nullptr;
+    bool ended_inside_step = false;
+    auto advance = [&](std::size_t i, double t, double t_next) {
+        ended = nullptr;
+        ended_inside_step = false;
+        auto step_until = [&](std::size_t ci, double t_end) {
             Comp& c = comps[ci];
-            auto w = watched(ci, "fmi2DoStep", t, h);
-            if (c.inst->do_step(t, h) == StepOutcome::Ok) return true;
+            const double hc = t_end - t;
+            auto w = watched(ci, "fmi2DoStep", t, hc);
+            if (c.inst->do_step(t, hc) == StepOutcome::Ok) return true;
             if (!ended) ended = c.inst.get();
             const double lst = c.inst->last_successful_time();
-            if (lst < t_next - 1e-9 * std::max(std::abs(t_next), h)) ended_inside_step = true;
+            if (lst < t_end - 1e-9 * std::max(std::abs(t_end), hc)) ended_inside_step = true;
             return !ended_inside_step;
+        };
+        auto step = [&](std::size_t ci) { return step_until(ci, t_next); };
+        // Where a slower component's step ends (both ends from the grid, like t and t_next).
+        auto macro_end = [&](std::size_t ci) {
+            return i + rate[ci] >= nsteps ? opt.stop : opt.start + static_cast<double>(i + rate[ci]) * opt.step;
+        };
+
+        // ---- Inputs for the step starting at t are set here: everything that sets an input for
+        // this step (connections below, schedules) goes between this line and the first
+        // fmi2DoStep. On a repeated step (loop iteration, rejected variable step) this runs again.
+        if (multirate) {
+            // A slower component samples its inputs at the start of its step, from what every
+            // component shows at t (held values of other slow ones included).
+            for (std::size_t ci = 0; ci < nc; ++ci)
+                if (held[ci]) held[ci]->show(comps[ci].reads, t, opt.extrapolate);
+            for (std::size_t ci = 0; ci < nc; ++ci)
+                if (held[ci] && held[ci]->starts_at(i) && !comps[ci].step_in.empty()) {
+                    auto w = watched(ci, "fmi2Set* (inputs)", t);
+                    transfer_and_set(comps, comps[ci], comps[ci].writes, comps[ci].step_in);
+                }
+        }
+        auto step_slow = [&](std::size_t ci) {
+            if (!held[ci]->starts_at(i)) return true;  // in the middle of its step
+            if (!step_until(ci, macro_end(ci))) return false;
+            auto w = watched(ci, "fmi2Get* (outputs)", macro_end(ci));
+            get_all(comps[ci], false);
+            held[ci]->stash(comps[ci].reads);
+            return true;
+        };
+        auto step_group = [&](std::size_t ci) {
+            LoopGroup& g = groups[static_cast<std::size_t>(group_of[ci])];
+            if (ci == g.members.front()) solve_group_step(g, comps, opt.loop, watched, s.file, t, t_next - t, step);
+            return !ended_inside_step;
+        };
+        auto iterated = [&](std::size_t ci) {
+            return group_of[ci] >= 0 && groups[static_cast<std::size_t>(group_of[ci])].iterate_steps;
         };
         if (opt.algorithm == Algorithm::GaussSeidel) {
             for (std::size_t ci : graph.order) {
                 Comp& c = comps[ci];
+                if (held[ci]) {
+                    if (!step_slow(ci)) break;
+                    continue;
+                }
+                if (iterated(ci)) {
+                    if (!step_group(ci)) break;
+                    continue;
+                }
                 if (!c.step_in.empty()) {
                     auto w = watched(ci, "fmi2Set* (inputs)", t);
                     transfer_and_set(comps, c, c.writes, c.step_in);
@@ -313,22 +377,34 @@ RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out) {
         } else {
             // Every component sees the others' outputs at t: all sets before any step.
             for (std::size_t ci = 0; ci < nc; ++ci)
-                if (!comps[ci].step_in.empty()) {
+                if (!held[ci] && !iterated(ci) && !comps[ci].step_in.empty()) {
                     auto w = watched(ci, "fmi2Set* (inputs)", t);
                     transfer_and_set(comps, comps[ci], comps[ci].writes, comps[ci].step_in);
                 }
-            for (std::size_t ci = 0; ci < nc; ++ci)
-                if (!step(ci)) break;
+            for (std::size_t ci = 0; ci < nc; ++ci) {
+                bool go = held[ci] ? step_slow(ci) : iterated(ci) ? step_group(ci) : step(ci);
+                if (!go) break;
+            }
             if (!ended_inside_step)
                 for (std::size_t ci = 0; ci < nc; ++ci) {
+                    if (held[ci] || iterated(ci)) continue;  // read in their own step
                     auto w = watched(ci, "fmi2Get* (outputs)", t_next);
                     get_all(comps[ci], false);
                 }
         }
+        if (multirate && !ended_inside_step)
+            for (std::size_t ci = 0; ci < nc; ++ci) {
+                if (!held[ci]) continue;
+                if (held[ci]->ends_at(i + 1)) held[ci]->publish(comps[ci].reads, t_next);
+                held[ci]->show(comps[ci].reads, t_next, opt.extrapolate);
+            }
+    };
+    // After advance(): whether the run goes on; writes the row of a complete step.
+    auto finish_step = [&](double t_next, std::size_t steps_done) {
         if (ended && !ended_inside_step) {
             write_row(t_next);
             result.end_time = t_next;
-            result.steps = i + 1;
+            result.steps = steps_done;
         }
         if (ended) {
             result.ended_by_fmu = true;
@@ -336,23 +412,138 @@ RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out) {
                                       "fmi2Terminated); last row at t={}",
                                       ended->fmu().display(), ended->name(), ended->last_successful_time(),
                                       result.end_time);
-            break;
+            return false;
         }
         write_row(t_next);
         result.end_time = t_next;
-        result.steps = i + 1;
-        if (tty_progress) {
-            auto now = std::chrono::steady_clock::now();
-            if (now - last_progress > std::chrono::milliseconds(250)) {
-                std::fprintf(stderr, "\r  t = %.6g / %.6g  (%3.0f%%)", t_next, opt.stop,
-                             100.0 * static_cast<double>(i + 1) / static_cast<double>(nsteps));
-                std::fflush(stderr);
-                last_progress = now;
-                progress_shown = true;
-            }
+        result.steps = steps_done;
+        return true;
+    };
+
+    const bool tty_progress = opt.progress;
+    auto last_progress = std::chrono::steady_clock::now();
+    bool progress_shown = false;
+    auto show_progress = [&](double t_next) {
+        if (!tty_progress) return;
+        auto now = std::chrono::steady_clock::now();
+        if (now - last_progress > std::chrono::milliseconds(250)) {
+            std::fprintf(stderr, "\r  t = %.6g / %.6g  (%3.0f%%)", t_next, opt.stop,
+                         100.0 * (t_next - opt.start) / (opt.stop - opt.start));
+            std::fflush(stderr);
+            last_progress = now;
+            progress_shown = true;
         }
+    };
+    if (!variable) {
+        for (std::size_t i = 0; i < nsteps; ++i) {
+            check_interrupt();
+            // Both ends from the grid: h_i = t_{i+1} - t_i keeps every point exactly t0 + i*h.
+            const double t = opt.start + static_cast<double>(i) * opt.step;
+            const double t_next = (i + 1 == nsteps) ? opt.stop : opt.start + static_cast<double>(i + 1) * opt.step;
+            advance(i, t, t_next);
+            if (!finish_step(t_next, i + 1)) break;
+            show_progress(t_next);
+        }
+    } else {
+        // Variable communication step (variable_step.hpp): each step from t is taken as one step
+        // of h and, from the same saved states, as two of h/2; the two-half-step result is kept
+        // if the two agree within the tolerance, else the states are restored and h shrinks.
+        // Rows are written at the accepted points only.
+        StepControl ctl;
+        ctl.tolerance = opt.tolerance;
+        ctl.min_step = opt.min_step.value_or(opt.step * 1e-6);
+        ctl.max_step = opt.max_step.value_or(opt.stop - opt.start);
+        std::vector<fmi2FMUstate> saved(nc, nullptr);
+        std::vector<Buffer> saved_reads(nc);
+        std::vector<double> coarse, fine;
+        auto collect = [&](std::vector<double>& v) {
+            v.clear();
+            for (const auto& c : comps) v.insert(v.end(), c.reads.r.begin(), c.reads.r.end());
+        };
+        auto restore = [&](double t) {
+            for (std::size_t c = 0; c < nc; ++c) {
+                auto w = watched(c, "fmi2SetFMUstate", t);
+                comps[c].inst->set_state(saved[c]);
+                comps[c].reads = saved_reads[c];
+            }
+        };
+        double t = opt.start, h = std::clamp(opt.step, ctl.min_step, ctl.max_step);
+        double h_min_used = h, h_max_used = 0;
+        std::size_t accepted = 0, forced = 0;
+        try {
+            while (t < opt.stop) {
+                check_interrupt();
+                // The last step ends exactly at stop; no sliver shorter than min_step before it.
+                double t_end = t + h;
+                if (opt.stop - t_end < ctl.min_step) t_end = opt.stop;
+                const double hh = t_end - t;
+                for (std::size_t c = 0; c < nc; ++c) {
+                    auto w = watched(c, "fmi2GetFMUstate", t);
+                    comps[c].inst->get_state(&saved[c]);
+                    saved_reads[c] = comps[c].reads;
+                }
+                advance(0, t, t_end);
+                if (ended) {  // an FMU ended the run: no second opinion on this step
+                    finish_step(t_end, accepted + 1);
+                    break;
+                }
+                collect(coarse);
+                restore(t);
+                const double t_mid = t + 0.5 * hh;
+                advance(0, t, t_mid);
+                if (!ended) advance(0, t_mid, t_end);
+                if (ended) {
+                    finish_step(ended_inside_step ? t_mid : t_end, accepted + 1);
+                    break;
+                }
+                collect(fine);
+                const double err = ctl.error(coarse, fine);
+                if (err <= 1 || hh <= ctl.min_step) {
+                    if (err > 1) ++forced;
+                    ++accepted;
+                    h_min_used = std::min(h_min_used, hh);
+                    h_max_used = std::max(h_max_used, hh);
+                    t = t_end;
+                    finish_step(t_end, accepted);
+                    show_progress(t_end);
+                } else {
+                    ++result.rejected;
+                    restore(t);
+                }
+                h = ctl.next(hh, err);
+            }
+        } catch (...) {
+            for (std::size_t c = 0; c < nc; ++c)
+                if (saved[c] && comps[c].inst->state() != InstanceState::Fatal) {
+                    try {
+                        comps[c].inst->free_state(&saved[c]);
+                    } catch (const std::exception&) {
+                    }
+                }
+            throw;
+        }
+        for (std::size_t c = 0; c < nc; ++c) comps[c].inst->free_state(&saved[c]);
+        std::fprintf(stderr,
+                     "rotorsim-master: note: %s: variable step: %zu steps accepted, %zu rejected and retried, steps "
+                     "from %g to %g (tolerance %g)\n",
+                     s.file.c_str(), accepted, result.rejected, h_min_used, h_max_used, opt.tolerance);
+        if (forced)
+            std::fprintf(stderr,
+                         "rotorsim-master: warning: %s: variable step: %zu steps accepted at --min-step %g above the "
+                         "tolerance\n",
+                         s.file.c_str(), forced, ctl.min_step);
     }
     if (progress_shown) std::fprintf(stderr, "\r\033[K");
+    for (const auto& g : groups)
+        if (g.iterate_steps && g.solves)
+            std::fprintf(stderr,
+                         "rotorsim-master: note: %s: algebraic loop of %s: %zu steps solved, %zu step evaluations, at "
+                         "most %d iterations\n",
+                         s.file.c_str(), join(g.loops, "; ").c_str(), g.solves, g.evaluations, g.most_iterations);
+    // FMU states saved for rollbacks are freed while their instances exist.
+    for (auto& g : groups)
+        for (std::size_t j = 0; j < g.members.size(); ++j)
+            if (g.saved[j]) comps[g.members[j]].inst->free_state(&g.saved[j]);
     // Terminate explicitly (not in the destructors) so a failing fmi2Terminate is reported.
     for (std::size_t ci = 0; ci < nc; ++ci) {
         InstanceState st = comps[ci].inst->state();

@@ -45,7 +45,12 @@ public:
     }
     fmi2Status enter_initialization_mode() { return api_.EnterInitializationMode(c_); }
     fmi2Status exit_initialization_mode() { return api_.ExitInitializationMode(c_); }
-    fmi2Status do_step(double t, double h) { return api_.DoStep(c_, t, h, fmi2True); }
+    fmi2Status do_step(double t, double h, bool no_set_prior = true) {
+        return api_.DoStep(c_, t, h, no_set_prior ? fmi2True : fmi2False);
+    }
+    fmi2Status get_fmu_state(fmi2FMUstate* s) { return api_.GetFMUstate(c_, s); }
+    fmi2Status set_fmu_state(fmi2FMUstate s) { return api_.SetFMUstate(c_, s); }
+    fmi2Status free_fmu_state(fmi2FMUstate* s) { return api_.FreeFMUstate(c_, s); }
     fmi2Status terminate() { return api_.Terminate(c_); }
     fmi2Status get_boolean_status(fmi2StatusKind k, int* v) { return api_.GetBooleanStatus(c_, k, v); }
     fmi2Status get_real_status(fmi2StatusKind k, double* v) { return api_.GetRealStatus(c_, k, v); }

@@ -100,7 +100,7 @@ public:
     }
 
     StepOutcome do_step(double t, double h) override {
-        fmi2Status s = calls_.do_step(t, h);
+        fmi2Status s = calls_.do_step(t, h, !rollback_);
         if (s == fmi2OK || s == fmi2Warning) {  // the hot path: no message formatting
             last_time_ = t + h;
             return StepOutcome::Ok;
@@ -126,6 +126,16 @@ public:
     void terminate() override {
         check(calls_.terminate(), "fmi2Terminate");
         state_ = InstanceState::Terminated;
+    }
+
+    void get_state(fmi2FMUstate* state) override { check(calls_.get_fmu_state(state), "fmi2GetFMUstate"); }
+    void set_state(fmi2FMUstate state) override {
+        check(calls_.set_fmu_state(state), "fmi2SetFMUstate");
+        state_ = InstanceState::StepComplete;  // a state saved at a communication point
+    }
+    void free_state(fmi2FMUstate* state) override {
+        if (*state) check(calls_.free_fmu_state(state), "fmi2FreeFMUstate");
+        *state = nullptr;
     }
 
     void get_real(const fmi2ValueReference* vr, std::size_t n, double* out) override {

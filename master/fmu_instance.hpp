@@ -43,6 +43,17 @@ public:
     virtual StepOutcome do_step(double t, double h) = 0;
     virtual void terminate() = 0;
 
+    // FMU state (rollback), only when the FMU declares canGetAndSetFMUstate. get_state saves the
+    // current state into `*state` (a new copy if null, else overwritten in place); set_state
+    // restores it (the copy stays valid); free_state frees it and sets it to null.
+    virtual void get_state(fmi2FMUstate* state) = 0;
+    virtual void set_state(fmi2FMUstate state) = 0;
+    virtual void free_state(fmi2FMUstate* state) = 0;
+    // While on, fmi2DoStep is called with noSetFMUStatePriorToCurrentPoint = false: the master may
+    // restore a state saved before the step (loop iteration, step rejection). Off by default,
+    // which promises the FMU it may drop what it keeps for a rollback.
+    void allow_rollback(bool on) { rollback_ = on; }
+
     // n values for vr[0..n); fmi2Boolean is int, hence int* for Boolean too.
     virtual void get_real(const fmi2ValueReference* vr, std::size_t n, double* out) = 0;
     virtual void get_integer(const fmi2ValueReference* vr, std::size_t n, int* out) = 0;
@@ -72,6 +83,7 @@ protected:
     std::string name_;
     InstanceState state_ = InstanceState::Instantiated;
     double last_time_ = 0;
+    bool rollback_ = false;
 };
 
 struct InstanceOptions {

@@ -1,6 +1,7 @@
 #include "master/fmu_worker.hpp"
 
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -92,7 +93,22 @@ private:
         case Op::ExitInitializationMode: return status(calls().exit_initialization_mode());
         case Op::DoStep: {
             double t = r.get<double>(), h = r.get<double>();
-            return status(calls().do_step(t, h));
+            bool no_set_prior = r.get<std::uint8_t>() != 0;
+            return status(calls().do_step(t, h, no_set_prior));
+        }
+        case Op::GetFMUstate: {
+            auto state = reinterpret_cast<fmi2FMUstate>(static_cast<std::uintptr_t>(r.get<std::uint64_t>()));
+            fmi2Status s = calls().get_fmu_state(&state);
+            status(s);
+            if (ok(s)) out_.put<std::uint64_t>(reinterpret_cast<std::uintptr_t>(state));
+            return;
+        }
+        case Op::SetFMUstate:
+            return status(calls().set_fmu_state(
+                reinterpret_cast<fmi2FMUstate>(static_cast<std::uintptr_t>(r.get<std::uint64_t>()))));
+        case Op::FreeFMUstate: {
+            auto state = reinterpret_cast<fmi2FMUstate>(static_cast<std::uintptr_t>(r.get<std::uint64_t>()));
+            return status(calls().free_fmu_state(&state));
         }
         case Op::Terminate: return status(calls().terminate());
         case Op::FreeInstance:

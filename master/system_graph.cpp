@@ -112,6 +112,12 @@ SystemGraph analyse_system(const std::vector<const ModelDescription*>& mds, cons
             v = nextv;
         }
         g.loops.push_back(path);
+        std::vector<std::size_t> comps;
+        for (std::size_t node : nodes)
+            comps.push_back(static_cast<std::size_t>(std::upper_bound(base.begin(), base.end(), node) - base.begin()) - 1);
+        std::sort(comps.begin(), comps.end());
+        comps.erase(std::unique(comps.begin(), comps.end()), comps.end());
+        g.loop_components.push_back(comps);
     }
 
     // Component order: condensation of the component graph, Kahn's algorithm preferring the

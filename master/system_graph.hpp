@@ -17,6 +17,8 @@ struct SystemGraph {
     std::vector<std::size_t> order;
     // Each algebraic loop as the variables on it, e.g. {"A.y", "B.u", "B.y", "A.u"}.
     std::vector<std::vector<std::string>> loops;
+    // For each loop (same order), the components its variables belong to, ascending.
+    std::vector<std::vector<std::size_t>> loop_components;
 };
 
 SystemGraph analyse_system(const std::vector<const ModelDescription*>& mds, const std::vector<std::string>& names,

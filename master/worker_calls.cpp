@@ -51,6 +51,9 @@ const char* op_name(Op op) {
     case Op::SetInteger: return "fmi2SetInteger";
     case Op::SetBoolean: return "fmi2SetBoolean";
     case Op::SetString: return "fmi2SetString";
+    case Op::GetFMUstate: return "fmi2GetFMUstate";
+    case Op::SetFMUstate: return "fmi2SetFMUstate";
+    case Op::FreeFMUstate: return "fmi2FreeFMUstate";
     }
     return "unknown call";
 }
@@ -357,13 +360,33 @@ fmi2Status WorkerCalls::exit_initialization_mode() {
     return status_call({Op::ExitInitializationMode});
 }
 
-fmi2Status WorkerCalls::do_step(double t, double h) {
+fmi2Status WorkerCalls::do_step(double t, double h, bool no_set_prior) {
     Writer& w = request(Op::DoStep);
     w.put(t);
     w.put(h);
+    w.put<std::uint8_t>(no_set_prior);
     fmi2Status s = status_call({Op::DoStep, t, h});
     if (ok(s)) time_ = t + h;
     return s;
+}
+
+fmi2Status WorkerCalls::get_fmu_state(fmi2FMUstate* s) {
+    request(Op::GetFMUstate).put<std::uint64_t>(reinterpret_cast<std::uintptr_t>(*s));
+    return roundtrip({Op::GetFMUstate}, [&](Reader& r) {
+        *s = reinterpret_cast<fmi2FMUstate>(static_cast<std::uintptr_t>(r.get<std::uint64_t>()));
+    });
+}
+
+fmi2Status WorkerCalls::set_fmu_state(fmi2FMUstate s) {
+    request(Op::SetFMUstate).put<std::uint64_t>(reinterpret_cast<std::uintptr_t>(s));
+    return status_call({Op::SetFMUstate});
+}
+
+fmi2Status WorkerCalls::free_fmu_state(fmi2FMUstate* s) {
+    request(Op::FreeFMUstate).put<std::uint64_t>(reinterpret_cast<std::uintptr_t>(*s));
+    fmi2Status st = status_call({Op::FreeFMUstate});
+    *s = nullptr;
+    return st;
 }
 
 fmi2Status WorkerCalls::terminate() {

@@ -49,7 +49,10 @@ public:
     fmi2Status setup_experiment(bool tol_defined, double tol, double start, bool stop_defined, double stop);
     fmi2Status enter_initialization_mode();
     fmi2Status exit_initialization_mode();
-    fmi2Status do_step(double t, double h);
+    fmi2Status do_step(double t, double h, bool no_set_prior = true);
+    fmi2Status get_fmu_state(fmi2FMUstate* s);
+    fmi2Status set_fmu_state(fmi2FMUstate s);
+    fmi2Status free_fmu_state(fmi2FMUstate* s);
     fmi2Status terminate();
     fmi2Status get_boolean_status(fmi2StatusKind k, int* v);
     fmi2Status get_real_status(fmi2StatusKind k, double* v);

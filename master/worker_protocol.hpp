@@ -29,7 +29,7 @@ enum class Op : std::uint8_t {
     SetupExperiment,          // u8 tol_defined, f64 tol, f64 start, u8 stop_defined, f64 stop
     EnterInitializationMode,  //
     ExitInitializationMode,   //
-    DoStep,                   // f64 t, f64 h (noSetFMUStatePriorToCurrentPoint = true)
+    DoStep,                   // f64 t, f64 h, u8 noSetFMUStatePriorToCurrentPoint
     Terminate,                //
     FreeInstance,             // -> 0; the worker exits when the socket closes afterwards
     GetBooleanStatus,         // i32 kind -> i32 value
@@ -42,6 +42,10 @@ enum class Op : std::uint8_t {
     SetInteger,               // u32[] vr, i32[]
     SetBoolean,               // u32[] vr, i32[]
     SetString,                // u32[] vr, string[]
+    // FMU states stay in the worker; the master holds the worker's pointer as an opaque u64.
+    GetFMUstate,              // u64 state (0 = new copy) -> u64 state
+    SetFMUstate,              // u64 state
+    FreeFMUstate,             // u64 state
 };
 
 // Larger frames are refused as garbled (a real request stays far below).

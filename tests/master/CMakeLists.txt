@@ -35,6 +35,10 @@ master_test_fmu(Failing TEST_FMU_FAILING "{8c4e810f-3df3-4a00-8276-176fa3c9f002}
 # Misbehaving beyond any status: a null dereference / an endless loop in fmi2DoStep (--isolate tests).
 master_test_fmu(Crashing TEST_FMU_CRASHING "{8c4e810f-3df3-4a00-8276-176fa3c9f003}")
 master_test_fmu(Hanging TEST_FMU_HANGING "{8c4e810f-3df3-4a00-8276-176fa3c9f004}")
+# Direct feedthrough y = a*u + b + bt*t and an exact first-order lag, both with FMU state
+# (algebraic loops, multirate, variable step).
+master_test_fmu(Gain TEST_FMU_GAIN "{8c4e810f-3df3-4a00-8276-176fa3c9f005}")
+master_test_fmu(Lag TEST_FMU_LAG "{8c4e810f-3df3-4a00-8276-176fa3c9f006}")
 # Feedthrough without fmi2CancelStep: the negative tests package it to check symbol resolution.
 add_library(NoCancelStep MODULE fmus/test_fmu.c)
 target_compile_definitions(NoCancelStep PRIVATE TEST_FMU_FEEDTHROUGH TEST_FMU_OMIT_CANCELSTEP

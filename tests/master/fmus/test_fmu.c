@@ -8,7 +8,12 @@
  *   TEST_FMU_FAILING      y = t; returns fmi2Error from the step that would pass fail_at
  *   TEST_FMU_CRASHING     y = t; dereferences a null pointer in the step that would pass crash_at
  *   TEST_FMU_HANGING      y = t; loops forever in the step that would pass hang_at
- * Every instance owns its data (no globals), so two components may share one FMU. */
+ *   TEST_FMU_GAIN         y = a*u + b + bt*t, direct feedthrough (the algebraic-loop tests)
+ *   TEST_FMU_LAG          first-order lag x' = (k*u + c - x)/tau from x(t0) = x0, or the integrator
+ *                         x' = k*u + c when tau = 0, integrated exactly over each step with u
+ *                         held; no feedthrough (multirate and variable-step tests)
+ * GAIN and LAG save and restore their whole instance as FMU state (canGetAndSetFMUstate) and
+ * take steps of any size. Every instance owns its data (no globals), so two components may share one FMU. */
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -63,6 +68,18 @@ enum { R_Y = 0, R_HANG_AT = 1, NR = 2 };
 enum { NI = 0 };
 enum { NB = 0 };
 enum { NS = 0 };
+#elif defined(TEST_FMU_GAIN)
+enum { R_U = 0, R_Y = 1, R_A = 2, R_B = 3, R_BT = 4, NR = 5 };
+enum { NI = 0 };
+enum { NB = 0 };
+enum { NS = 0 };
+#define TEST_FMU_HAS_STATE 1
+#elif defined(TEST_FMU_LAG)
+enum { R_U = 0, R_X = 1, R_TAU = 2, R_K = 3, R_C = 4, R_X0 = 5, NR = 6 };
+enum { NI = 0 };
+enum { NB = 0 };
+enum { NS = 0 };
+#define TEST_FMU_HAS_STATE 1
 #else
 #error "define one of TEST_FMU_FEEDTHROUGH, TEST_FMU_STAIRS, TEST_FMU_FAILING, TEST_FMU_CRASHING, TEST_FMU_HANGING"
 #endif
@@ -89,6 +106,10 @@ static void compute(Inst* c) {
     c->i[I_COUNTER] = (int)floor(c->time + 1e-9);
 #elif defined(TEST_FMU_FAILING) || defined(TEST_FMU_CRASHING) || defined(TEST_FMU_HANGING)
     c->r[R_Y] = c->time;
+#elif defined(TEST_FMU_GAIN)
+    c->r[R_Y] = c->r[R_A] * c->r[R_U] + c->r[R_B] + c->r[R_BT] * c->time;
+#elif defined(TEST_FMU_LAG)
+    if (c->state == S_INIT) c->r[R_X] = c->r[R_X0]; /* the state itself changes only in fmi2DoStep */
 #endif
 }
 
@@ -133,6 +154,12 @@ fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, f
     c->r[R_CRASH_AT] = 0.5;
 #elif defined(TEST_FMU_HANGING)
     c->r[R_HANG_AT] = 0.5;
+#elif defined(TEST_FMU_GAIN)
+    c->r[R_A] = 0.5;
+    c->r[R_B] = 1.0;
+#elif defined(TEST_FMU_LAG)
+    c->r[R_TAU] = 1.0;
+    c->r[R_K] = 1.0;
 #endif
     if (c->logging) logf_(c, fmi2OK, "logAll", "instantiated with resources %s", resources);
     return c;
@@ -323,6 +350,15 @@ fmi2Status fmi2DoStep(fmi2Component cc, fmi2Real t, fmi2Real h, fmi2Boolean noSe
         volatile unsigned long spin = 0;
         for (;;) ++spin;
     }
+#elif defined(TEST_FMU_LAG)
+    {
+        /* Exact solution with u held over the step. */
+        double target = c->r[R_K] * c->r[R_U] + c->r[R_C];
+        if (c->r[R_TAU] > 0)
+            c->r[R_X] = target + (c->r[R_X] - target) * exp(-h / c->r[R_TAU]);
+        else
+            c->r[R_X] += h * target;
+    }
 #endif
     c->time = t + h;
     compute(c);
@@ -378,6 +414,28 @@ static fmi2Status unsupported(fmi2Component c, const char* fn) {
     logf_((Inst*)c, fmi2Error, "logStatusError", "%s is not supported", fn);
     return fmi2Error;
 }
+#ifdef TEST_FMU_HAS_STATE
+/* The whole instance is the state: time, variables, the lag's x (and the copied callbacks). */
+fmi2Status fmi2GetFMUstate(fmi2Component cc, fmi2FMUstate* s) {
+    Inst* c = (Inst*)cc;
+    if (!*s) *s = malloc(sizeof(Inst));
+    if (!*s) return fmi2Error;
+    memcpy(*s, c, sizeof(Inst));
+    return fmi2OK;
+}
+fmi2Status fmi2SetFMUstate(fmi2Component cc, fmi2FMUstate s) {
+    Inst* c = (Inst*)cc;
+    if (!s) return bad_state(c, "fmi2SetFMUstate(NULL)");
+    memcpy(c, s, sizeof(Inst));
+    return fmi2OK;
+}
+fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate* s) {
+    (void)c;
+    free(*s);
+    *s = NULL;
+    return fmi2OK;
+}
+#else
 fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate* s) {
     (void)s;
     return unsupported(c, "fmi2GetFMUstate");
@@ -390,6 +448,7 @@ fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate* s) {
     (void)s;
     return unsupported(c, "fmi2FreeFMUstate");
 }
+#endif
 fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate s, size_t* n) {
     (void)s;
     (void)n;
