@@ -177,9 +177,8 @@ RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out) {
                 else
                     std::fprintf(stderr,
                                  "rotorsim-master: warning: %s: algebraic loop (direct feedthrough in a cycle): %s; it "
-                                 "is run without iteration in the steps, so the loop carries a one-step delay (%s "
-                                 "cannot get and set its FMU state: canGetAndSetFMUstate); it is solved at "
-                                 "initialization\n",
+                                 "is run without iteration in the steps, so the loop carries a one-step delay (no "
+                                 "canGetAndSetFMUstate: %s); it is solved at initialization\n",
                                  s.file.c_str(), path.c_str(), join(g.no_state, ", ").c_str());
             }
         }

@@ -69,10 +69,10 @@ LoopSolveStats solve_loop(std::vector<double>& u, const LoopEvaluation& eval, co
     };
     auto failure = [&](const std::string& why) {
         return SimulationError(fmt::format("{}: algebraic loop ({}) {} at t={} (residual {:.3g}, tolerance {:g}, "
-                                           "{} iterations of {})",
+                                           "after {} {} iteration{})",
                                            where, join(names), why, t, loop_residual(u, g), opt.tolerance,
-                                           st.iterations,
-                                           opt.method == LoopMethod::Newton ? "Newton" : "fixed-point"));
+                                           st.iterations, opt.method == LoopMethod::Newton ? "Newton" : "fixed-point",
+                                           st.iterations == 1 ? "" : "s"));
     };
     evaluate(u, g);
     while (loop_residual(u, g) > opt.tolerance) {

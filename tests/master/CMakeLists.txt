@@ -86,6 +86,7 @@ add_executable(master_cli_tests
   cli/robustness_test.cpp
   cli/large_model_test.cpp
   cli/isolate_test.cpp
+  cli/stepping_test.cpp
   test_support.cpp)
 target_link_libraries(master_cli_tests PRIVATE rotorsim_master_core PkgConfig::LIBZIP fmt::fmt GTest::gtest_main)
 # The large-model test skips its memory bound under the sanitizers (their RSS says nothing).
