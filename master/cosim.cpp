@@ -497,7 +497,8 @@ RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out) {
                 }
                 collect(fine);
                 const double err = ctl.error(coarse, fine);
-                if (err <= 1 || hh <= ctl.min_step) {
+                // At the smallest step allowed (h as asked: t + h - t may round a little above it).
+                if (err <= 1 || h <= ctl.min_step || hh <= ctl.min_step) {
                     if (err > 1) ++forced;
                     ++accepted;
                     h_min_used = std::min(h_min_used, hh);

@@ -71,6 +71,7 @@ add_executable(master_unit_tests
   unit/zip_extract_test.cpp
   unit/csv_test.cpp
   unit/system_graph_test.cpp
+  unit/stepping_numerics_test.cpp
   test_support.cpp)
 target_link_libraries(master_unit_tests PRIVATE rotorsim_master_core PkgConfig::LIBZIP fmt::fmt GTest::gtest_main)
 target_compile_definitions(master_unit_tests PRIVATE ${MASTER_TEST_DEFS})

@@ -330,7 +330,7 @@ double interpolate(const Table& t, const std::string& col, double time) {
 
 TEST(VariableStep, StiffPairRejectsStepsAndStaysWithinToleranceOfAFineReference) {
     Sandbox sb;
-    auto ssd = setup(sb, system_ssd({{"A", "Lag", "x"}, {"B", "Lag", "x"}}, {{"B.x", "A.u"}, {"A.x", "B.u"}}, 1));
+    auto ssd = setup(sb, system_ssd({{"A", "Lag", "x"}, {"B", "Lag", "x"}}, {{"B.x", "A.u"}, {"A.x", "B.u"}}, 2));
     const double tol = 1e-3;
     auto v = run_master(sb, with({"run", ssd, "--variable-step", "--tolerance", "1e-3", "--step", "0.1", "-o", "v.csv"},
                                  kStiff));
@@ -340,12 +340,12 @@ TEST(VariableStep, StiffPairRejectsStepsAndStaysWithinToleranceOfAFineReference)
         << v.err;
     const std::size_t accepted = std::stoul(m[1]), rejected = std::stoul(m[2]);
     EXPECT_GT(rejected, 0u);  // the first step of 0.1 s cannot pass: A moves in milliseconds
-    auto f = run_master(sb, with({"run", ssd, "--step", "1e-5", "-o", "ref.csv"}, kStiff));
+    auto f = run_master(sb, with({"run", ssd, "--step", "2e-5", "-o", "ref.csv"}, kStiff));
     ASSERT_EQ(f.code, 0) << f.err;
     Table var = table(sb.cwd + "/v.csv"), ref = table(sb.cwd + "/ref.csv");
     ASSERT_EQ(var.rows.size(), accepted + 1);  // a row at t0 and at every accepted point
     EXPECT_LT(accepted, 1000u);                // far fewer than the reference's 100000 steps
-    EXPECT_DOUBLE_EQ(var.rows.back()[0], 1.0);
+    EXPECT_DOUBLE_EQ(var.rows.back()[0], 2.0);
     double worst = 0;
     for (const auto& row : var.rows)
         for (const char* c : {"A.x", "B.x"}) worst = std::max(worst, std::abs(row[var.col(c)] - interpolate(ref, c, row[0])));
@@ -372,6 +372,31 @@ TEST(VariableStep, WithoutFmuStateItFallsBackToTheFixedStep) {
     auto b = run_master(sb, {"run", fmu, "-o", "b.csv"});
     ASSERT_EQ(b.code, 0) << b.err;
     EXPECT_EQ(read_text(sb.cwd + "/a.csv"), read_text(sb.cwd + "/b.csv"));
+}
+
+}  // namespace
+
+namespace {
+
+TEST(VariableStep, StepsStayWithinMinAndMaxStep) {
+    Sandbox sb;
+    auto ssd = setup(sb, system_ssd({{"A", "Lag", "x"}, {"B", "Lag", "x"}}, {{"B.x", "A.u"}, {"A.x", "B.u"}}, 2));
+    // 0.01 s is far too long for A's 1 ms transient: those steps are taken anyway, and said so.
+    auto r = run_master(sb, with({"run", ssd, "--variable-step", "--tolerance", "1e-3", "--step", "0.1", "--min-step",
+                                  "0.01", "--max-step", "0.05", "-o", "v.csv"},
+                                 kStiff));
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("steps accepted at --min-step 0.01 above the tolerance\n"), std::string::npos) << r.err;
+    Table t = table(sb.cwd + "/v.csv");
+    for (std::size_t i = 1; i + 1 < t.rows.size(); ++i) {
+        const double h = t.rows[i][0] - t.rows[i - 1][0];
+        EXPECT_GE(h, 0.01 * (1 - 1e-9));
+        EXPECT_LE(h, 0.05 * (1 + 1e-9));
+    }
+    EXPECT_DOUBLE_EQ(t.rows.back()[0], 2.0);
+    r = run_master(sb, {"run", ssd, "--step", "0.1", "--variable-step", "--min-step", "1", "--max-step", "0.5"});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("rotorsim-master: usage: --min-step is larger than --max-step"), std::string::npos) << r.err;
 }
 
 }  // namespace
