@@ -95,7 +95,7 @@ void solve_group_at_init(LoopGroup& g, std::vector<Comp>& comps, const LoopOptio
         for (std::size_t k = 0; k < g.init_unknowns.size(); ++k)
             out[k] = transferred_real(comps, comps[g.init_unknowns[k].comp].init_in[g.init_unknowns[k].transfer]);
     };
-    LoopSolveStats st = solve_loop(u, eval, opt, where, names_of(g.init_unknowns), t0);
+    LoopSolveStats st = solve_loop(u, eval, opt, where, names_of(g.init_unknowns), t0, &g.init_jacobian);
     g.evaluations += static_cast<std::size_t>(st.evaluations);
     g.most_iterations = std::max(g.most_iterations, st.iterations);
 }
@@ -136,7 +136,7 @@ void solve_group_step(LoopGroup& g, std::vector<Comp>& comps, const LoopOptions&
         for (std::size_t k = 0; k < g.step_unknowns.size(); ++k)
             out[k] = transferred_real(comps, comps[g.step_unknowns[k].comp].step_in[g.step_unknowns[k].transfer]);
     };
-    LoopSolveStats st = solve_loop(u, eval, opt, where, names_of(g.step_unknowns), t + h);
+    LoopSolveStats st = solve_loop(u, eval, opt, where, names_of(g.step_unknowns), t + h, &g.step_jacobian);
     ++g.solves;
     g.evaluations += static_cast<std::size_t>(st.evaluations);
     g.most_iterations = std::max(g.most_iterations, st.iterations);

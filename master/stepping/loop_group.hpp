@@ -27,6 +27,7 @@ struct LoopGroup {
     std::vector<std::string> no_state; // members that cannot get and set their FMU state
     bool iterate_steps = false;        // solved at every step (every member can roll back)
     std::vector<fmi2FMUstate> saved;   // per member: its state at the start of the step
+    std::vector<double> init_jacobian, step_jacobian;  // Newton matrices kept between solves
     std::size_t solves = 0, evaluations = 0;
     int most_iterations = 0;
 };

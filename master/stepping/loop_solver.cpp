@@ -59,10 +59,11 @@ double loop_residual(const std::vector<double>& u, const std::vector<double>& g)
 }
 
 LoopSolveStats solve_loop(std::vector<double>& u, const LoopEvaluation& eval, const LoopOptions& opt,
-                          const std::string& where, const std::vector<std::string>& names, double t) {
+                          const std::string& where, const std::vector<std::string>& names, double t,
+                          std::vector<double>* jacobian) {
     const std::size_t n = u.size();
     LoopSolveStats st;
-    std::vector<double> g(n), gp(n), up(n), jac, rhs;
+    std::vector<double> g(n), gp(n), up(n), jac, lu, rhs;
     auto evaluate = [&](const std::vector<double>& x, std::vector<double>& out) {
         ++st.evaluations;
         eval(x, out);
@@ -74,32 +75,58 @@ LoopSolveStats solve_loop(std::vector<double>& u, const LoopEvaluation& eval, co
                                            st.iterations, opt.method == LoopMethod::Newton ? "Newton" : "fixed-point",
                                            st.iterations == 1 ? "" : "s"));
     };
+    // Jacobian of r(u) = G(u) - u by forward differences, one evaluation per unknown.
+    auto fresh_jacobian = [&] {
+        jac.assign(n * n, 0);
+        for (std::size_t j = 0; j < n; ++j) {
+            up = u;
+            double d = 1.4901161193847656e-08 * std::max(1.0, std::abs(u[j]));  // sqrt(eps)
+            up[j] += d;
+            d = up[j] - u[j];  // the step actually representable
+            evaluate(up, gp);
+            for (std::size_t i = 0; i < n; ++i) jac[i * n + j] = (gp[i] - g[i]) / d - (i == j ? 1.0 : 0.0);
+        }
+    };
+    // The previous solve's Jacobian is tried first: between communication steps it rarely
+    // changes much (for a linear loop not at all), and each fresh one costs n step evaluations.
+    bool have_jac = false, jac_fresh = false;
+    if (jacobian && jacobian->size() == n * n) {
+        jac = *jacobian;
+        have_jac = true;
+    }
     evaluate(u, g);
-    while (loop_residual(u, g) > opt.tolerance) {
+    double res = loop_residual(u, g);
+    while (res > opt.tolerance) {
         if (st.iterations >= opt.max_iterations) throw failure("did not converge");
         ++st.iterations;
         if (opt.method == LoopMethod::FixedPoint) {
             for (std::size_t k = 0; k < n; ++k) u[k] += opt.relaxation * (g[k] - u[k]);
         } else {
-            // Jacobian of r(u) = G(u) - u by forward differences, one evaluation per unknown.
-            jac.assign(n * n, 0);
-            for (std::size_t j = 0; j < n; ++j) {
-                up = u;
-                double d = 1.4901161193847656e-08 * std::max(1.0, std::abs(u[j]));  // sqrt(eps)
-                up[j] += d;
-                d = up[j] - u[j];  // the step actually representable
-                evaluate(up, gp);
-                for (std::size_t i = 0; i < n; ++i) jac[i * n + j] = (gp[i] - g[i]) / d - (i == j ? 1.0 : 0.0);
+            if (!have_jac) {
+                fresh_jacobian();
+                have_jac = jac_fresh = true;
             }
-            rhs.resize(n);
-            for (std::size_t i = 0; i < n; ++i) rhs[i] = -(g[i] - u[i]);
-            if (!solve_linear(jac, rhs, n)) throw failure("has a singular Newton matrix");
+            for (;;) {
+                lu = jac;
+                rhs.resize(n);
+                for (std::size_t i = 0; i < n; ++i) rhs[i] = -(g[i] - u[i]);
+                if (solve_linear(lu, rhs, n)) break;
+                if (jac_fresh) throw failure("has a singular Newton matrix");
+                fresh_jacobian();  // a reused matrix that has become singular: take a fresh one
+                jac_fresh = true;
+            }
             for (std::size_t k = 0; k < n; ++k) u[k] += rhs[k];
         }
         for (double x : u)
             if (!std::isfinite(x)) throw failure("diverged");
         evaluate(u, g);  // always last: the FMUs end at the accepted u
+        const double before = res;
+        res = loop_residual(u, g);
+        // A reused matrix that no longer contracts well enough is refreshed at the next iteration.
+        if (opt.method == LoopMethod::Newton && !jac_fresh && res > 0.25 * before) have_jac = false;
+        jac_fresh = false;
     }
+    if (jacobian && opt.method == LoopMethod::Newton && have_jac) *jacobian = jac;
     return st;
 }
 

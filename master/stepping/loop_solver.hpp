@@ -42,8 +42,12 @@ struct LoopSolveStats {
 // returned u, so the FMUs are left in the state that belongs to the solution. Throws
 // SimulationError "<where>: algebraic loop <names> did not converge at t=<t> ..." (one line,
 // naming the unknowns and the residual) when it does not converge or the Newton matrix is singular.
+// `jacobian` (may be null): the Newton matrix (n x n, row-major) to start from, if it has that
+// size, and the last one used on return, so consecutive solves of one loop reuse it; a reused
+// matrix is refreshed as soon as an iteration with it reduces the residual less than 4-fold.
 LoopSolveStats solve_loop(std::vector<double>& u, const LoopEvaluation& eval, const LoopOptions& opt,
-                          const std::string& where, const std::vector<std::string>& names, double t);
+                          const std::string& where, const std::vector<std::string>& names, double t,
+                          std::vector<double>* jacobian = nullptr);
 
 // Scaled residual max_k |r_k| / max(1, |u_k|) (infinite if any is NaN).
 double loop_residual(const std::vector<double>& u, const std::vector<double>& g);
