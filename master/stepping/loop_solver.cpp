@@ -122,8 +122,9 @@ LoopSolveStats solve_loop(std::vector<double>& u, const LoopEvaluation& eval, co
         evaluate(u, g);  // always last: the FMUs end at the accepted u
         const double before = res;
         res = loop_residual(u, g);
-        // A reused matrix that no longer contracts well enough is refreshed at the next iteration.
-        if (opt.method == LoopMethod::Newton && !jac_fresh && res > 0.25 * before) have_jac = false;
+        // A reused matrix that no longer cuts the residual 100-fold is refreshed at the next iteration
+        // (a fresh one converges quadratically; a linear loop keeps its matrix for good).
+        if (opt.method == LoopMethod::Newton && !jac_fresh && res > 0.01 * before) have_jac = false;
         jac_fresh = false;
     }
     if (jacobian && opt.method == LoopMethod::Newton && have_jac) *jacobian = jac;

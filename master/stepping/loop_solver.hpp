@@ -44,7 +44,7 @@ struct LoopSolveStats {
 // naming the unknowns and the residual) when it does not converge or the Newton matrix is singular.
 // `jacobian` (may be null): the Newton matrix (n x n, row-major) to start from, if it has that
 // size, and the last one used on return, so consecutive solves of one loop reuse it; a reused
-// matrix is refreshed as soon as an iteration with it reduces the residual less than 4-fold.
+// matrix is refreshed as soon as an iteration with it reduces the residual less than 100-fold.
 LoopSolveStats solve_loop(std::vector<double>& u, const LoopEvaluation& eval, const LoopOptions& opt,
                           const std::string& where, const std::vector<std::string>& names, double t,
                           std::vector<double>* jacobian = nullptr);

@@ -25,8 +25,10 @@ TEST(LoopSolver, NewtonAndFixedPointSolveANonlinearLoop) {
         std::vector<double> u{0.0};
         LoopSolveStats st = solve_loop(u, kCos, opt, "x.ssd", {"A.u"}, 0.0);
         EXPECT_NEAR(u[0], kDottie, 1e-12);
-        if (m == LoopMethod::Newton) EXPECT_LE(st.iterations, 6);       // quadratic
-        else EXPECT_GT(st.iterations, 30);                               // linear, rate sin(0.739) = 0.67
+        // Newton (fresh and reused matrices alternating here) against the plain iteration's
+        // linear rate sin(0.739) = 0.67.
+        if (m == LoopMethod::Newton) EXPECT_LE(st.evaluations, 12);
+        else EXPECT_GT(st.evaluations, 60);
     }
 }
 
@@ -39,6 +41,23 @@ TEST(LoopSolver, TheLastEvaluationIsAtTheSolution) {
     std::vector<double> u{0.0};
     solve_loop(u, eval, LoopOptions{}, "x.ssd", {"A.u"}, 0.0);
     EXPECT_EQ(last, u[0]);  // the FMUs are left in the state of the accepted u
+}
+
+TEST(LoopSolver, AKeptJacobianSavesTheFiniteDifferencesOfTheNextSolve) {
+    // A linear loop u = 0.5 v + 1, v = -0.8 u - 1 solved twice: the second solve reuses the matrix.
+    LoopEvaluation lin = [](const std::vector<double>& u, std::vector<double>& g) {
+        g[0] = 0.5 * u[1] + 1;
+        g[1] = -0.8 * u[0] - 1;
+    };
+    std::vector<double> jac, u{0.0, 0.0};
+    LoopSolveStats first = solve_loop(u, lin, LoopOptions{}, "x.ssd", {"A.u", "B.u"}, 0.0, &jac);
+    EXPECT_NEAR(u[0], 0.5 / 1.4, 1e-12);
+    EXPECT_EQ(jac.size(), 4u);
+    u = {3.0, -2.0};
+    LoopSolveStats second = solve_loop(u, lin, LoopOptions{}, "x.ssd", {"A.u", "B.u"}, 0.1, &jac);
+    EXPECT_NEAR(u[0], 0.5 / 1.4, 1e-12);
+    EXPECT_GE(first.evaluations, 4);    // 1 + 2 finite differences + 1
+    EXPECT_LE(second.evaluations, 3);   // no finite differences
 }
 
 TEST(LoopSolver, AConsistentStartCostsOneEvaluation) {
