@@ -184,6 +184,24 @@ RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out) {
         }
     }
 
+    // FMU states saved for a loop's repeated steps are freed however the run ends (before the
+    // instances go: the guard is destroyed before comps).
+    struct FreeLoopStates {
+        std::vector<LoopGroup>& groups;
+        std::vector<Comp>& comps;
+        ~FreeLoopStates() {
+            for (auto& g : groups)
+                for (std::size_t j = 0; j < g.members.size() && g.members[j] < comps.size(); ++j) {
+                    Comp& c = comps[g.members[j]];
+                    if (!g.saved[j] || !c.inst || c.inst->state() == InstanceState::Fatal) continue;
+                    try {
+                        c.inst->free_state(&g.saved[j]);
+                    } catch (const std::exception&) {  // already failing: the first error is the one reported
+                    }
+                }
+        }
+    } free_loop_states{groups, comps};
+
     auto write_row = [&](double t) {
         if (!out) return;
         out->begin_row(t);
@@ -540,7 +558,7 @@ RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out) {
                          "rotorsim-master: note: %s: algebraic loop of %s: %zu steps solved, %zu step evaluations, at "
                          "most %d iterations\n",
                          s.file.c_str(), join(g.loops, "; ").c_str(), g.solves, g.evaluations, g.most_iterations);
-    // FMU states saved for rollbacks are freed while their instances exist.
+    // FMU states saved for rollbacks are freed while their instances exist (errors reported).
     for (auto& g : groups)
         for (std::size_t j = 0; j < g.members.size(); ++j)
             if (g.saved[j]) comps[g.members[j]].inst->free_state(&g.saved[j]);
