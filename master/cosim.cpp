@@ -101,11 +101,6 @@ RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out) {
                 throw InputError(fmt::format("{}: --rate {}={}: the run has {} base steps, not a whole number of {}'s "
                                              "steps of {} base steps",
                                              s.file, s.names[c], rate[c], nsteps, s.names[c], rate[c]));
-            const auto& cs = s.fmus[c]->md().co_simulation;
-            if (cs && !cs->can_handle_variable_step && nsteps != rate[c])
-                std::fprintf(stderr, "rotorsim-master: warning: %s: %s steps %zu base steps at a time; its FMU does not "
-                                     "declare canHandleVariableCommunicationStepSize (its steps are all equal)\n",
-                             s.file.c_str(), s.names[c].c_str(), rate[c]);
         }
 
     std::vector<const ModelDescription*> mds;
@@ -462,94 +457,69 @@ RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out) {
             show_progress(t_next);
         }
     } else {
-        // Variable communication step (variable_step.hpp): each step from t is taken as one step
-        // of h and, from the same saved states, as two of h/2; the two-half-step result is kept
-        // if the two agree within the tolerance, else the states are restored and h shrinks.
-        // Rows are written at the accepted points only.
+        // Variable communication step (variable_step.hpp): the driver decides; here is how the
+        // system is saved, restored, stepped and read. Rows are written at the accepted points.
         StepControl ctl;
         ctl.tolerance = opt.tolerance;
         ctl.min_step = opt.min_step.value_or(opt.step * 1e-6);
         ctl.max_step = opt.max_step.value_or(opt.stop - opt.start);
         std::vector<fmi2FMUstate> saved(nc, nullptr);
         std::vector<Buffer> saved_reads(nc);
-        std::vector<double> coarse, fine;
-        auto collect = [&](std::vector<double>& v) {
-            v.clear();
-            for (const auto& c : comps) v.insert(v.end(), c.reads.r.begin(), c.reads.r.end());
+        std::size_t accepted = 0;
+        VariableStepSystem sys;
+        sys.save = [&](double t) {
+            for (std::size_t c = 0; c < nc; ++c) {
+                auto w = watched(c, "fmi2GetFMUstate", t);
+                comps[c].inst->get_state(&saved[c]);
+                saved_reads[c] = comps[c].reads;
+            }
         };
-        auto restore = [&](double t) {
+        sys.restore = [&](double t) {
             for (std::size_t c = 0; c < nc; ++c) {
                 auto w = watched(c, "fmi2SetFMUstate", t);
                 comps[c].inst->set_state(saved[c]);
                 comps[c].reads = saved_reads[c];
             }
         };
-        double t = opt.start, h = std::clamp(opt.step, ctl.min_step, ctl.max_step);
-        double h_min_used = h, h_max_used = 0;
-        std::size_t accepted = 0, forced = 0;
+        sys.advance = [&](double t, double t_end) {
+            advance(0, t, t_end);
+            if (!ended) return StepEnd::Complete;
+            return ended_inside_step ? StepEnd::EndedInside : StepEnd::EndedAtEnd;
+        };
+        sys.values = [&](std::vector<double>& v) {
+            v.clear();
+            for (const auto& c : comps) v.insert(v.end(), c.reads.r.begin(), c.reads.r.end());
+        };
+        sys.accepted = [&](double t_end) {
+            finish_step(t_end, ++accepted);
+            show_progress(t_end);
+        };
+        sys.ended = [&](double t_end) { finish_step(t_end, accepted + 1); };
+        sys.check_interrupt = check_interrupt;
+        VariableStepStats vs;
         try {
-            while (t < opt.stop) {
-                check_interrupt();
-                // The last step ends exactly at stop; no sliver shorter than min_step before it.
-                double t_end = t + h;
-                if (opt.stop - t_end < ctl.min_step) t_end = opt.stop;
-                const double hh = t_end - t;
-                for (std::size_t c = 0; c < nc; ++c) {
-                    auto w = watched(c, "fmi2GetFMUstate", t);
-                    comps[c].inst->get_state(&saved[c]);
-                    saved_reads[c] = comps[c].reads;
-                }
-                advance(0, t, t_end);
-                if (ended) {  // an FMU ended the run: no second opinion on this step
-                    finish_step(t_end, accepted + 1);
-                    break;
-                }
-                collect(coarse);
-                restore(t);
-                const double t_mid = t + 0.5 * hh;
-                advance(0, t, t_mid);
-                if (!ended) advance(0, t_mid, t_end);
-                if (ended) {
-                    finish_step(ended_inside_step ? t_mid : t_end, accepted + 1);
-                    break;
-                }
-                collect(fine);
-                const double err = ctl.error(coarse, fine);
-                // At the smallest step allowed (h as asked: t + h - t may round a little above it).
-                if (err <= 1 || h <= ctl.min_step || hh <= ctl.min_step) {
-                    if (err > 1) ++forced;
-                    ++accepted;
-                    h_min_used = std::min(h_min_used, hh);
-                    h_max_used = std::max(h_max_used, hh);
-                    t = t_end;
-                    finish_step(t_end, accepted);
-                    show_progress(t_end);
-                } else {
-                    ++result.rejected;
-                    restore(t);
-                }
-                h = ctl.next(hh, err);
-            }
+            vs = run_variable_steps(ctl, opt.start, opt.stop, opt.step, sys);
         } catch (...) {
             for (std::size_t c = 0; c < nc; ++c)
                 if (saved[c] && comps[c].inst->state() != InstanceState::Fatal) {
                     try {
                         comps[c].inst->free_state(&saved[c]);
-                    } catch (const std::exception&) {
+                    } catch (const std::exception&) {  // already failing: the first error is the one reported
                     }
                 }
             throw;
         }
         for (std::size_t c = 0; c < nc; ++c) comps[c].inst->free_state(&saved[c]);
+        result.rejected = vs.rejected;
         std::fprintf(stderr,
                      "rotorsim-master: note: %s: variable step: %zu steps accepted, %zu rejected and retried, steps "
                      "from %g to %g (tolerance %g)\n",
-                     s.file.c_str(), accepted, result.rejected, h_min_used, h_max_used, opt.tolerance);
-        if (forced)
+                     s.file.c_str(), vs.accepted, vs.rejected, vs.shortest, vs.longest, opt.tolerance);
+        if (vs.forced)
             std::fprintf(stderr,
                          "rotorsim-master: warning: %s: variable step: %zu steps accepted at --min-step %g above the "
                          "tolerance\n",
-                         s.file.c_str(), forced, ctl.min_step);
+                         s.file.c_str(), vs.forced, ctl.min_step);
     }
     if (progress_shown) std::fprintf(stderr, "\r\033[K");
     for (const auto& g : groups)

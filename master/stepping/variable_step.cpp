@@ -22,4 +22,53 @@ double StepControl::next(double h, double err) const {
     return std::clamp(h * factor, min_step, max_step);
 }
 
+VariableStepStats run_variable_steps(const StepControl& ctl, double start, double stop, double h0,
+                                     VariableStepSystem& sys) {
+    VariableStepStats st;
+    std::vector<double> coarse, fine;
+    double t = start, h = std::clamp(h0, ctl.min_step, ctl.max_step);
+    st.shortest = h;
+    while (t < stop) {
+        sys.check_interrupt();
+        double t_end = t + h;
+        if (stop - t_end < ctl.min_step) t_end = stop;
+        const double hh = t_end - t;
+        sys.save(t);
+        if (sys.advance(t, t_end) != StepEnd::Complete) {
+            sys.ended(t_end);
+            break;
+        }
+        sys.values(coarse);
+        sys.restore(t);
+        const double t_mid = t + 0.5 * hh;
+        StepEnd e = sys.advance(t, t_mid);
+        if (e == StepEnd::Complete) {
+            e = sys.advance(t_mid, t_end);
+            if (e != StepEnd::Complete) {
+                sys.ended(t_end);
+                break;
+            }
+        } else {
+            sys.ended(t_mid);
+            break;
+        }
+        sys.values(fine);
+        const double err = ctl.error(coarse, fine);
+        // At the smallest step allowed (h as asked: t + h - t may round a little above it).
+        if (err <= 1 || h <= ctl.min_step || hh <= ctl.min_step) {
+            if (err > 1) ++st.forced;
+            ++st.accepted;
+            st.shortest = std::min(st.shortest, hh);
+            st.longest = std::max(st.longest, hh);
+            t = t_end;
+            sys.accepted(t_end);
+        } else {
+            ++st.rejected;
+            sys.restore(t);
+        }
+        h = ctl.next(hh, err);
+    }
+    return st;
+}
+
 }  // namespace rotorsim::master::stepping
