@@ -337,9 +337,11 @@ RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out) {
             return i + rate[ci] >= nsteps ? opt.stop : opt.start + static_cast<double>(i + rate[ci]) * opt.step;
         };
 
-        // ---- Inputs for the step starting at t are set here: everything that sets an input for
-        // this step (connections below, schedules) goes between this line and the first
-        // fmi2DoStep. On a repeated step (loop iteration, rejected variable step) this runs again.
+        // ---- Inputs for the step starting at t are set here. A value applied to an input for this
+        // step (a schedule, an event) goes at this line, before any fmi2DoStep of the step; the
+        // connections below then set each component's connected inputs just before its own
+        // fmi2DoStep. A rejected variable step runs this again after restoring the states; a
+        // loop's repeated step restores the states saved after this line, which keep these values.
         if (multirate) {
             // A slower component samples its inputs at the start of its step, from what every
             // component shows at t (held values of other slow ones included).
