@@ -527,8 +527,8 @@ RunResult run_scenario(Scenario& s, const RunOptions& opt, CsvWriter* out) {
     for (const auto& g : groups)
         if (g.iterate_steps && g.solves)
             std::fprintf(stderr,
-                         "rotorsim-master: note: %s: algebraic loop of %s: %zu steps solved, %zu step evaluations, at "
-                         "most %d iterations\n",
+                         "rotorsim-master: note: %s: algebraic loop of %s: %zu steps solved, %zu evaluations (with "
+                         "initialization), at most %d iterations\n",
                          s.file.c_str(), join(g.loops, "; ").c_str(), g.solves, g.evaluations, g.most_iterations);
     // FMU states saved for rollbacks are freed while their instances exist (errors reported).
     for (auto& g : groups)
