@@ -54,6 +54,9 @@ TEST(SystemGraph, FeedthroughCycleIsAnAlgebraicLoop) {
     ASSERT_EQ(g.loops.size(), 1u);
     EXPECT_EQ(g.loops[0].size(), 4u);
     EXPECT_EQ(g.order, (std::vector<std::size_t>{0, 1, 2}));
+    // The components the loop runs through (the loop solver's block): not c, which it only feeds.
+    ASSERT_EQ(g.loop_components.size(), 1u);
+    EXPECT_EQ(g.loop_components[0], (std::vector<std::size_t>{0, 1}));
 }
 
 TEST(SystemGraph, AbsentDependenciesMeanDependsOnAllInputs) {
