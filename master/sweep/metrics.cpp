@@ -1,6 +1,8 @@
 #include "master/sweep/metrics.hpp"
 
 #include <charconv>
+#include <cstdlib>
+#include <string_view>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -184,18 +186,70 @@ std::vector<double> compute_metrics(const std::vector<Metric>& metrics, const st
     }
 
     const std::size_t width = fields.size();
-    std::vector<double> row(width), scratch;
+    // Only the columns the metrics read are converted (a ship landing has 155 columns and 19001
+    // rows; the metrics read a dozen); count_nonfinite() looks at every field's first characters.
+    std::vector<char> needed(width, 0);
+    needed[0] = 1;
+    bool count_nonfinite = false;
+    for (const auto& a : acc) {
+        for (const auto& cols : a.columns)
+            for (int c : cols) needed[static_cast<std::size_t>(c)] = 1;
+        count_nonfinite |= a.m->kind == MetricKind::CountNonfinite;
+    }
+    std::vector<double> row(width, NAN), scratch;
+    std::vector<std::string_view> views;
     std::size_t line = 1;
-    while (read_record(f.get(), fields, scratch_line)) {
-        ++line;
-        if (fields.size() == 1 && fields[0].empty()) continue;  // a final empty line
-        if (fields.size() != width)
-            throw InputError(fmt::format("{}: line {}: {} fields, the header has {}", path, line, fields.size(), width));
+    char* buf = nullptr;
+    std::size_t cap = 0;
+    struct FreeLine {
+        char*& p;
+        ~FreeLine() { std::free(p); }
+    } free_line{buf};
+    for (;;) {
         std::size_t nonfinite = 0;
-        for (std::size_t i = 0; i < width; ++i) {
-            bool numeric = false;
-            row[i] = to_number(fields[i], numeric);
-            if (numeric && !std::isfinite(row[i])) ++nonfinite;
+        ssize_t len = ::getline(&buf, &cap, f.get());
+        if (len < 0) break;
+        ++line;
+        std::string_view text(buf, static_cast<std::size_t>(len));
+        while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.remove_suffix(1);
+        if (text.empty()) continue;  // a final empty line
+        if (text.find('"') != std::string_view::npos) {
+            // A quoted text field (it may hold commas or line breaks): the careful reader, from the
+            // start of this record.
+            std::fseek(f.get(), -static_cast<long>(len), SEEK_CUR);
+            read_record(f.get(), fields, scratch_line);
+            if (fields.size() != width)
+                throw InputError(fmt::format("{}: line {}: {} fields, the header has {}", path, line, fields.size(), width));
+            for (std::size_t i = 0; i < width; ++i) {
+                bool numeric = false;
+                row[i] = to_number(fields[i], numeric);
+                if (numeric && !std::isfinite(row[i])) ++nonfinite;
+            }
+        } else {
+            views.clear();
+            std::size_t start = 0;
+            for (;;) {
+                std::size_t comma = text.find(',', start);
+                views.push_back(text.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
+                if (comma == std::string_view::npos) break;
+                start = comma + 1;
+            }
+            if (views.size() != width)
+                throw InputError(fmt::format("{}: line {}: {} fields, the header has {}", path, line, views.size(), width));
+            for (std::size_t i = 0; i < width; ++i) {
+                std::string_view v = views[i];
+                if (needed[i]) {
+                    double x = NAN;
+                    auto r = std::from_chars(v.data(), v.data() + v.size(), x);
+                    row[i] = (r.ec == std::errc() && r.ptr == v.data() + v.size() && !v.empty()) ? x : NAN;
+                    if (!std::isfinite(row[i]) && r.ec == std::errc() && !v.empty()) ++nonfinite;
+                } else if (count_nonfinite && !v.empty()) {
+                    // fmt writes non-finite numbers as nan, -nan, inf, -inf (an unquoted text field
+                    // spelt so is counted too, as the careful reader would).
+                    std::string_view u = v[0] == '-' || v[0] == '+' ? v.substr(1) : v;
+                    if (u == "nan" || u == "inf") ++nonfinite;
+                }
+            }
         }
         const double t = row[0];
         for (auto& a : acc) {
