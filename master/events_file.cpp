@@ -1,6 +1,8 @@
 #include "master/events_file.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <exception>
 #include <fstream>
 #include <iterator>
@@ -136,6 +138,13 @@ EventSpec parse_line(const LineReader& r, int line) {
             if (law == "linear") s.law = SweepLaw::Linear;
             else if (law != "exponential") r.fail(fmt::format("law \"{}\": expected linear or exponential", law));
         }
+        // The phase reaches at most 2 pi max(f0, f1) T. Beyond 1e15 rad a double no longer resolves
+        // a tenth of a cycle (and far beyond, the phase overflows and the input becomes NaN): such
+        // a sweep cannot be computed, whatever was meant (found by fuzz_events: duration 1e308).
+        const double max_phase = 2 * std::numbers::pi * std::max(s.f0, s.f1) * s.duration;
+        if (!(max_phase <= 1e15))
+            r.fail(fmt::format("sweep of {:.3g} cycles: its phase cannot be computed (at most 1.6e14 cycles)",
+                               max_phase / (2 * std::numbers::pi)));
     } else {
         r.fail(fmt::format("unknown verb \"{}\" (expected set, step, ramp, doublet, 3211 or sweep)", e.verb));
     }

@@ -18,12 +18,13 @@ cmake -S . -B build-fuzz -DROTORSIM_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++-14 -DCM
 cmake --build build-fuzz --target fuzz_all -j"$jobs"
 build_end=$(date +%s)
 
-targets=(model_description model_description_xsd ssd ssv zip csv vehicle_data)
+targets=(model_description model_description_xsd ssd ssv zip csv vehicle_data events input_table)
 dict_of() {
   case $1 in
     model_description*) echo "-dict=$src/model_description.dict" ;;
     ssd | ssv) echo "-dict=$src/ssp.dict" ;;
     vehicle_data) echo "-dict=$src/vehicle_data.dict" ;;
+    events) echo "-dict=$src/events.dict" ;;
   esac
 }
 # The targets that read a path write each input to a scratch file under $TMPDIR: tmpfs when there

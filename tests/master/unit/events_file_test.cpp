@@ -91,6 +91,10 @@ TEST(EventsFile, EachMistakeIsOneErrorNamingTheFileAndLine) {
         {"at 1 sweep u amplitude 1 from 0 to 2 duration 1", "ev.events: line 2: from (Hz): 0 is not positive"},
         {"at 1 sweep u amplitude 1 from 1 to 2 duration 1 law log", "ev.events: line 2: law \"log\": expected linear "
                                                                     "or exponential"},
+        // fuzz_events: the phase 2 pi f T overflowed and the input became NaN.
+        {"at 0 sweep u amplitude 1 from 1 to 3 duration 1e308", "ev.events: line 2: sweep of inf cycles: its phase "
+                                                                "cannot be computed"},
+        {"at 0 sweep u amplitude 1 from 1e9 to 1e9 duration 1e6", "ev.events: line 2: sweep of 1e+15 cycles"},
     };
     for (const auto& [line, expected] : cases) {
         std::string msg = error_of(std::string("at 0 set u 1  # fine\n") + line + "\nat 3 step u 1\n");
