@@ -148,6 +148,11 @@ EventSpec parse_line(const LineReader& r, int line) {
     } else {
         r.fail(fmt::format("unknown verb \"{}\" (expected set, step, ramp, doublet, 3211 or sweep)", e.verb));
     }
+    // Every edge of a pulse at a representable time (found by fuzz_events: a doublet 1.5e308 s
+    // wide ended at t = inf).
+    for (double j : s.jumps())
+        if (!std::isfinite(j)) r.fail(fmt::format("width {}: the {} would end after the largest representable time",
+                                                  s.duration, e.verb));
     return e;
 }
 

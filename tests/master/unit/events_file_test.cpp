@@ -95,6 +95,9 @@ TEST(EventsFile, EachMistakeIsOneErrorNamingTheFileAndLine) {
         {"at 0 sweep u amplitude 1 from 1 to 3 duration 1e308", "ev.events: line 2: sweep of inf cycles: its phase "
                                                                 "cannot be computed"},
         {"at 0 sweep u amplitude 1 from 1e9 to 1e9 duration 1e6", "ev.events: line 2: sweep of 1e+15 cycles"},
+        // fuzz_events: a pulse edge at t = inf.
+        {"at 2 doublet u amplitude 2 width 1.51e308", "ev.events: line 2: width 1.51e+308: the doublet would end after "
+                                                      "the largest representable time"},
     };
     for (const auto& [line, expected] : cases) {
         std::string msg = error_of(std::string("at 0 set u 1  # fine\n") + line + "\nat 3 step u 1\n");
