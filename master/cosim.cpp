@@ -20,18 +20,6 @@ namespace rotorsim::master {
 using namespace stepping;
 namespace {
 
-void set_value(Instance& inst, const ScalarVariable& v, const Value& val) {
-    fmi2ValueReference vr = v.value_reference;
-    if (auto* d = std::get_if<double>(&val)) inst.set_real(&vr, 1, d);
-    else if (auto* i = std::get_if<int>(&val)) inst.set_integer(&vr, 1, i);
-    else if (auto* b = std::get_if<bool>(&val)) {
-        int x = *b ? fmi2True : fmi2False;
-        inst.set_boolean(&vr, 1, &x);
-    } else {
-        inst.set_string(&vr, 1, &std::get<std::string>(val));
-    }
-}
-
 std::string join(const std::vector<std::string>& v, const char* sep) {
     std::string out;
     for (const auto& x : v) out += (out.empty() ? "" : sep) + x;

@@ -8,6 +8,7 @@
 
 #include "master/events_file.hpp"
 #include "master/input_table.hpp"
+#include "master/stepping/exchange.hpp"
 
 namespace rotorsim::master {
 namespace {
@@ -26,18 +27,6 @@ const Link* feeding_link(const Scenario& s, VarId v) {
     for (const auto& l : s.links)
         if (l.dst == v) return &l;
     return nullptr;
-}
-
-void set_one(Instance& inst, const ScalarVariable& v, const Value& val) {
-    fmi2ValueReference vr = v.value_reference;
-    if (auto* d = std::get_if<double>(&val)) inst.set_real(&vr, 1, d);
-    else if (auto* i = std::get_if<int>(&val)) inst.set_integer(&vr, 1, i);
-    else if (auto* b = std::get_if<bool>(&val)) {
-        int x = *b ? fmi2True : fmi2False;
-        inst.set_boolean(&vr, 1, &x);
-    } else {
-        inst.set_string(&vr, 1, &std::get<std::string>(val));
-    }
 }
 
 }  // namespace
@@ -200,7 +189,7 @@ void TestInputs::apply(std::size_t comp, double t, Instance& inst,
     if (comp >= by_comp_.size()) return;
     for (std::size_t i : by_comp_[comp]) {
         const Target& x = targets_[i];
-        set_one(inst, *x.sv, value_at(x, t, delivered));
+        stepping::set_value(inst, *x.sv, value_at(x, t, delivered));
     }
 }
 

@@ -68,6 +68,19 @@ struct Comp {
     std::map<std::size_t, std::size_t> step_real_pos, init_real_pos;
 };
 
+// One value of any type set on one variable (start values, --set, test inputs).
+inline void set_value(Instance& inst, const ScalarVariable& v, const Value& val) {
+    fmi2ValueReference vr = v.value_reference;
+    if (auto* d = std::get_if<double>(&val)) inst.set_real(&vr, 1, d);
+    else if (auto* i = std::get_if<int>(&val)) inst.set_integer(&vr, 1, i);
+    else if (auto* b = std::get_if<bool>(&val)) {
+        int x = *b ? fmi2True : fmi2False;
+        inst.set_boolean(&vr, 1, &x);
+    } else {
+        inst.set_string(&vr, 1, &std::get<std::string>(val));
+    }
+}
+
 inline void get_all(Comp& c, bool init_mode) {
     auto& rd = c.reads;
     auto n = [&](Kind k) { return init_mode ? c.n_link_reads[k] : rd.vr[k].size(); };
