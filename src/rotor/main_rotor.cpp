@@ -1,9 +1,3 @@
-// -fno-trapping-math for this file only (it must cover the inlined atan2 kernel too, hence before
-// the includes): lets GCC turn the selects of the element loop's atan2 kernel into vector blends,
-// so the first pass of the segment loop vectorises. It changes no computed value (no
-// reassociation, no contraction, signed zeros and NaN kept); it only stops GCC assuming that the
-// program reads the floating-point exception flags, which rotorsim never does.
-#pragma GCC optimize("no-trapping-math")
 #include "rotor/main_rotor.hpp"
 
 #include <algorithm>
@@ -12,14 +6,13 @@
 #include <string>
 
 #include "model/model.hpp"
-#include "rotor/fast_atan2.hpp"
+#include "rotor/blade_element_sums.hpp"
 #include "rotor/tip_path_plane.hpp"
 
 namespace rotorsim::rotor {
 
 namespace {
 constexpr double pi = std::numbers::pi;
-constexpr std::size_t kChunk = 16;  // blade segments per pass of the element loop (stack buffers)
 
 void require(bool ok, const char* field, const char* why) {
     if (!ok) throw model::ModelError(std::string("MainRotorParameters.") + field + ": " + why);
@@ -57,13 +50,15 @@ MainRotor::MainRotor(const MainRotorParameters& p) : p_(p) {
                       : r0 + j * (R - r0) / n;
     }
     edge[n] = R;
+    std::vector<double> rb, tw, c_dr;
     for (int j = 1; j <= n; ++j) {
         const double r = 0.5 * (edge[j - 1] + edge[j]);
         r_.push_back(r);
-        rb_.push_back(r - p.hinge_offset);
-        tw_.push_back(p.twist * r / R);
-        c_dr_.push_back(p.chord * (edge[j] - edge[j - 1]));
+        rb.push_back(r - p.hinge_offset);
+        tw.push_back(p.twist * r / R);
+        c_dr.push_back(p.chord * (edge[j] - edge[j - 1]));
     }
+    segments_ = SegmentTable(r_, std::move(rb), std::move(tw), std::move(c_dr));
     for (int k = 0; k < p.blade_count; ++k) {
         const double a = 2.0 * pi * k / p.blade_count;
         blade_s_[k] = std::sin(a);
@@ -109,7 +104,6 @@ MainRotorLoads MainRotor::loads(std::span<const double> x, const MainRotorContro
     const double s = p_.rotation_sense;
     const double Om = p_.rotor_speed, R = p_.radius, e = p_.hinge_offset;
     const int nb = p_.blade_count;
-    const std::size_t ns = r_.size();
 
     // Hub kinematics (§4.2): hub velocity and body rates, hub axes, then mirrored into R.
     const Eigen::Vector3d v_h = t_hb * vehicle::point_velocity(air, mount.position);
@@ -131,6 +125,7 @@ MainRotorLoads MainRotor::loads(std::span<const double> x, const MainRotorContro
     const bool mach = p_.section.mach_correction != MachCorrection::none;
     const double inv_a = mach ? 1.0 / air.speed_of_sound : 0.0;
 
+    const SegmentColumns segments = segments_.columns();
     const double s1 = std::sin(x[psi1]), c1 = std::cos(x[psi1]);
     double fx = 0, fy = 0, fz = 0, mx = 0, my = 0, mz = 0, hub_l = 0, hub_m = 0;
     for (int k = 0; k < nb; ++k) {
@@ -156,43 +151,9 @@ MainRotorLoads MainRotor::loads(std::span<const double> x, const MainRotorContro
         const double kp = k3 * cb - k1 * sb * cp + k2 * sb * sp;
         const double vi0 = omR * l0, vi1 = Om * (l1s * sp + l1c * cp);  // v_i = vi0 + r vi1
 
-        // Segments in chunks: first the element kinematics and inflow angle for the whole chunk
-        // (no branches, so it vectorises), then the section coefficients and the sums in segment
-        // order (the same operations in the same order as one fused loop: identical results).
-        double s_fn = 0, s_ft = 0, s_rfn = 0, s_rft = 0;
-        for (std::size_t j0 = 0; j0 < ns; j0 += kChunk) {
-            const std::size_t m = std::min(kChunk, ns - j0);
-            const double* const rbj = rb_.data() + j0;
-            const double* const rj = r_.data() + j0;
-            const double* const twj = tw_.data() + j0;
-            double ut_c[kChunk], up_c[kChunk], alpha_c[kChunk];
-            for (std::size_t i = 0; i < m; ++i) {
-                const double vi = vi0 + rj[i] * vi1;
-                const double ut = at + rbj[i] * bt - vi * kt;
-                const double up = ap + rbj[i] * bp + vi * kp;
-                ut_c[i] = ut;
-                up_c[i] = up;
-                alpha_c[i] = theta_k + twj[i] - accurate_atan2_regular(up, ut);  // phi = atan2(U_P, U_T)
-            }
-            for (std::size_t i = 0; i < m; ++i) {
-                const std::size_t j = j0 + i;
-                const double rb = rb_[j];
-                const double ut = ut_c[i], up = up_c[i];
-                // Zero, infinite or NaN velocity: std::atan2's own conventions.
-                const double alpha = accurate_atan2_is_regular(up, ut) ? alpha_c[i]
-                                                                       : theta_k + tw_[j] - std::atan2(up, ut);
-                const double uu = std::sqrt(ut * ut + up * up);
-                const SectionCoefficients co = section_coefficients(p_.section, alpha, uu * inv_a);
-                // dL = q C_l, dD = q C_d with q = rho/2 U^2 c dr; cos(phi) = U_T/U, sin(phi) = U_P/U (§4.6).
-                const double qu = half_rho * c_dr_[j] * uu;
-                const double fn = qu * (co.lift * ut - co.drag * up);
-                const double ft = -qu * (co.lift * up + co.drag * ut);
-                s_fn += fn;
-                s_ft += ft;
-                s_rfn += rb * fn;
-                s_rft += rb * ft;
-            }
-        }
+        const BladeElementKinematics blade{at, bt, kt, ap, bp, kp, vi0, vi1, theta_k};
+        const BladeElementSums sums = blade_element_sums(segments, blade, p_.section, half_rho, inv_a);
+        const double s_fn = sums.fn, s_ft = sums.ft, s_rfn = sums.rfn, s_rft = sums.rft;
         // Blade sums: Delta F = f_n e_n + f_t e_t, moment rho x Delta F with rho = e e_0 + r_b e_r.
         fx += sb * cp * s_fn + sp * s_ft;
         fy += -sb * sp * s_fn + cp * s_ft;

@@ -23,6 +23,7 @@
 
 #include <Eigen/Dense>
 
+#include "rotor/blade_element_sums.hpp"
 #include "rotor/main_rotor_parameters.hpp"
 #include "rotor/pitt_peters_inflow.hpp"
 #include "vehicle/airframe_loads.hpp"
@@ -111,7 +112,8 @@ public:
 private:
     MainRotorParameters p_;
     HubMount mount_;                  // from the parameters
-    std::vector<double> r_, rb_, tw_, c_dr_;  // station, r - e, twist pitch, c dr (per segment)
+    std::vector<double> r_;           // segment stations (control points)
+    SegmentTable segments_;           // the element loop's columns: r, r - e, twist pitch, c dr
     std::array<double, kMaxBlades> blade_s_{}, blade_c_{};  // sin, cos of 2 pi (k-1)/N_b
     double tan_d3_ = 0.0, eps_beta_ = 0.0;
 };

@@ -54,6 +54,7 @@ add_library(rotorsim_fuzz_vehicle STATIC
   ${ROTORSIM_SRC}/vehicle/rigid_body.cpp
   ${ROTORSIM_SRC}/vehicle/landing_gear.cpp
   ${ROTORSIM_SRC}/rotor/main_rotor.cpp
+  ${ROTORSIM_SRC}/rotor/blade_element_sums.cpp
   ${ROTORSIM_SRC}/rotor/pitt_peters_inflow.cpp
   ${ROTORSIM_SRC}/airframe/tail_rotor.cpp
   ${ROTORSIM_SRC}/airframe/lifting_surface.cpp
