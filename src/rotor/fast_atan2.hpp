@@ -20,12 +20,11 @@ inline double accurate_atan2_regular(double y, double x) {
     const double ax = std::fabs(x), ay = std::fabs(y);
     const bool swap = ay > ax;
     const double num = swap ? ax : ay, den = swap ? ay : ax;  // 0 <= num <= den
-    const double t0 = num / den;                                // [0, 1]
-    // Cephes atan: for t > 0.66, atan t = pi/4 + atan((t - 1)/(t + 1)); pi/4 carried in two parts.
+    // Cephes atan: for t = num/den > 0.66, atan t = pi/4 + atan((t - 1)/(t + 1)); pi/4 carried in
+    // two parts. (t - 1)/(t + 1) = (num - den)/(num + den): one division for either branch.
     constexpr double pio4 = 7.85398163397448309616E-1, morebits = 6.123233995736765886130E-17;
-    const bool reduce = t0 > 0.66;
-    const double t_reduced = (t0 - 1.0) / (t0 + 1.0);  // computed unconditionally (select, no branch)
-    const double t = reduce ? t_reduced : t0;
+    const bool reduce = num > 0.66 * den;
+    const double t = (reduce ? num - den : num) / (reduce ? num + den : den);  // selects, no branch
     const double base = reduce ? pio4 : 0.0, extra = reduce ? 0.5 * morebits : 0.0;
     const double z = t * t;
     const double p = (((-8.750608600031904122785E-1 * z - 1.615753718733365076637E1) * z -

@@ -95,7 +95,8 @@ std::vector<NamedSeries> read_series_file(const std::string& path) {
 }
 
 Comparison compare_series(const std::vector<NamedSeries>& reference, const std::vector<NamedSeries>& actual,
-                          double tolerance, std::size_t max_messages, bool allow_added) {
+                          double tolerance, std::size_t max_messages, bool allow_added,
+                          const std::function<bool(const std::string&)>& is_residual) {
     Comparison c;
     auto note = [&](std::string m) {
         ++c.mismatches;
@@ -146,6 +147,12 @@ Comparison compare_series(const std::vector<NamedSeries>& reference, const std::
             const std::string where = r.name + "[" + std::to_string(i) + "]";
             if (r.kind == SeriesKind::exact || !std::isfinite(av) || !std::isfinite(bv)) {
                 if (!same(av, bv)) note(where + ": " + format17(av) + ", reference " + format17(bv));
+                continue;
+            }
+            if (r.kind == SeriesKind::real && is_residual && is_residual(r.name)) {
+                if (!(std::abs(av) <= kResidualGrowth * scale))
+                    note(where + ": residual " + format17(av) + " is more than " + format17(kResidualGrowth) +
+                         " times the reference series' largest " + format17(scale));
                 continue;
             }
             const double bound = std::max(std::abs(bv), scale);

@@ -7,6 +7,7 @@
 //   real  <name> v1 v2 ...   doubles, written with 17 significant digits (round-trip exact)
 //   exact <name> v1 v2 ...   flags and integers: must be equal
 //   text  <name> s1 s2 ...   strings without white space (names, causalities): must be equal
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -46,13 +47,20 @@ struct Comparison {
     bool ok() const { return mismatches == 0; }
 };
 
+// How far a residual series (what an iteration left over: pure round-off of the equations it drives
+// to zero) may grow and still count as the same converged result: its entries are compared by
+// magnitude, |a| <= kResidualGrowth * (the reference series' largest magnitude), not by value.
+inline constexpr double kResidualGrowth = 10.0;
+
 // Compares `actual` with `reference` by series name. Every reference series must be present with
 // the same kind and length, and no series may be added unless `allow_added` (an FMU may gain
 // outputs in a refactor; it may not lose, rename or renumber one). real: |a - b| <= tol * max(|b|, s), with s
 // the largest finite magnitude in the reference series; NaN matches only NaN, infinities only
-// themselves. exact and text: equal. At most `max_messages` messages are kept.
+// themselves. exact and text: equal. Real series for which `is_residual(name)` holds are compared
+// by magnitude instead (kResidualGrowth). At most `max_messages` messages are kept.
 Comparison compare_series(const std::vector<NamedSeries>& reference, const std::vector<NamedSeries>& actual,
                           double tolerance = kRelativeTolerance, std::size_t max_messages = 20,
-                          bool allow_added = false);
+                          bool allow_added = false,
+                          const std::function<bool(const std::string&)>& is_residual = {});
 
 }  // namespace rotorsim::regression

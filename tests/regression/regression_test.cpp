@@ -15,6 +15,15 @@
 // all. If residuals are the only mismatches after the refactor, the refactor changed rounding,
 // not results: decide about this test then, but do not regenerate the references to pass.
 //
+// Decided in issue 17 (the vectorised rotor, whose atan2, sums and blade trigonometry round
+// differently from the scalar loop): every value is still compared to 1e-12 relative, but the
+// residual series (residual.* and output.trim_residual: what Newton left over, 1e-16 to 3e-10,
+// round-off of equations driven to zero) are compared by magnitude: each entry at most
+// kResidualGrowth (10) times the reference series' largest. A trim that converged less well or to
+// another point fails that or the 1e-12 test of its states. Measured when the rule was introduced:
+// the residual maxima changed by factors 1.0-1.33, everything else by at most 4e-14 relative (the
+// 80 m/s linear models; trims 7e-15, FMU runs 3e-15).
+//
 // On a mismatch: the recomputed values are in <build>/tests/regression/actual/<file>, to diff
 // against tests/regression/references/<file>. Fix the code, not the references.
 #include <gtest/gtest.h>
@@ -33,6 +42,11 @@ using namespace rotorsim::regression;
 namespace {
 
 class RefactorRegression : public testing::TestWithParam<CaseId> {};
+
+// What Newton left over (see the header comment): compared by magnitude.
+bool is_residual_series(const std::string& name) {
+    return name.rfind("residual.", 0) == 0 || name == "output.trim_residual";
+}
 
 }  // namespace
 
@@ -57,7 +71,7 @@ TEST_P(RefactorRegression, reproduces_the_pre_refactor_results_to_1e_12_relative
     // variable of the reference must still be there with its name, value reference, causality,
     // variability and values.
     const bool fmu_case = c.name == "fmu_interface" || c.name == "fmu_run";
-    const Comparison cmp = compare_series(reference, actual, kRelativeTolerance, 20, fmu_case);
+    const Comparison cmp = compare_series(reference, actual, kRelativeTolerance, 20, fmu_case, is_residual_series);
     std::printf("%s: %zu series, %zu entries compared, largest relative deviation %.3g%s%s, computed in %.2f s\n",
                 c.file().c_str(), reference.size(), cmp.compared, cmp.worst_relative,
                 cmp.worst_where.empty() ? "" : " at ", cmp.worst_where.c_str(), seconds);
@@ -115,4 +129,19 @@ TEST(RegressionComparison, sees_a_1e_9_change_of_one_entry_and_accepts_1e_13) {
     ASSERT_EQ(back[0].values.size(), 5u);
     for (int i = 0; i < 4; ++i) EXPECT_EQ(back[0].values[i], odd[0].values[i]);
     EXPECT_TRUE(std::isnan(back[0].values[4]));
+}
+
+TEST(RegressionComparison, judges_a_residual_series_by_magnitude_up_to_10_times_its_largest_entry) {
+    // A residual series (what an iteration left over) is judged by magnitude: it may change by any
+    // amount up to kResidualGrowth times the reference series' largest entry, not beyond.
+    const std::vector<NamedSeries> res = {NamedSeries::real("residual.u", {1e-15, -3e-12, 0.0})};
+    auto is_residual = [](const std::string& n) { return n.rfind("residual.", 0) == 0; };
+    auto r2 = res;
+    r2[0].values = {-2e-11, 1e-16, 2.9e-11};
+    EXPECT_FALSE(compare_series(res, r2).ok());  // by value it differs
+    EXPECT_TRUE(compare_series(res, r2, kRelativeTolerance, 20, false, is_residual).ok());
+    r2[0].values[2] = 3.1e-11;
+    EXPECT_FALSE(compare_series(res, r2, kRelativeTolerance, 20, false, is_residual).ok());
+    r2[0].values[2] = std::nan("");
+    EXPECT_FALSE(compare_series(res, r2, kRelativeTolerance, 20, false, is_residual).ok());
 }
