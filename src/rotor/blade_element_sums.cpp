@@ -67,11 +67,15 @@ ROTORSIM_CPU_CLONES void common_elements(
         const double vi = vi0 + r[i] * vi1;
         const double ut = at + rb[i] * bt - vi * kt;
         const double up = ap + rb[i] * bp + vi * kp;
-        const double ax = std::fabs(ut), ay = std::fabs(up);
-        const double den = ay > ax ? ay : ax;  // max(|U_T|, |U_P|); NaN makes alpha NaN below
-        const double a = theta + twist[i] - accurate_atan2_regular(up, ut) - p.zero_lift;
-        // (!(x) written as a comparison that is false for NaN: NaN goes to the general path.)
-        const bool common = (den > 0.0) & (den < std::numeric_limits<double>::infinity()) & (std::fabs(a) <= p.reach);
+        // The common element has the air coming from ahead within 45 deg: 0 <= |U_P| <= U_T, U_T > 0
+        // and finite, where atan2(U_P, U_T) is the first-octant kernel with U_P's sign (exactly
+        // what accurate_atan2_regular computes there, without its quadrant selects).
+        const double ay = std::fabs(up);
+        const double phi = std::copysign(accurate_atan_first_octant(ay, ut), up);
+        const double a = theta + twist[i] - phi - p.zero_lift;
+        // Comparisons that are false for NaN: NaN goes to the general path.
+        const bool common = (ut > 0.0) & (ut < std::numeric_limits<double>::infinity()) & (ay <= ut) &
+                            (std::fabs(a) <= p.reach);
         general[i] = common ? 0 : 1;
         const double uu = std::sqrt(ut * ut + up * up);
         double slope = p.slope;

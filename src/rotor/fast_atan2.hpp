@@ -13,18 +13,14 @@
 
 namespace rotorsim::rotor {
 
-// The kernel without the special-case test, written with selects only so that a loop over it
-// vectorises: valid when max(|x|, |y|) is finite and > 0 (else the result is meaningless; see
-// accurate_atan2_is_regular). Same arithmetic as accurate_atan2, bit for bit.
-inline double accurate_atan2_regular(double y, double x) {
-    const double ax = std::fabs(x), ay = std::fabs(y);
-    const bool swap = ay > ax;
-    const double num = swap ? ax : ay, den = swap ? ay : ax;  // 0 <= num <= den
+// atan(num/den) in [0, pi/4] for 0 <= num <= den with den finite and > 0: the first-octant
+// kernel, selects only (no branch), so that a loop over it vectorises.
+inline double accurate_atan_first_octant(double num, double den) {
     // Cephes atan: for t = num/den > 0.66, atan t = pi/4 + atan((t - 1)/(t + 1)); pi/4 carried in
     // two parts. (t - 1)/(t + 1) = (num - den)/(num + den): one division for either branch.
     constexpr double pio4 = 7.85398163397448309616E-1, morebits = 6.123233995736765886130E-17;
     const bool reduce = num > 0.66 * den;
-    const double t = (reduce ? num - den : num) / (reduce ? num + den : den);  // selects, no branch
+    const double t = (reduce ? num - den : num) / (reduce ? num + den : den);
     const double base = reduce ? pio4 : 0.0, extra = reduce ? 0.5 * morebits : 0.0;
     const double z = t * t;
     const double p = (((-8.750608600031904122785E-1 * z - 1.615753718733365076637E1) * z -
@@ -33,7 +29,17 @@ inline double accurate_atan2_regular(double y, double x) {
     const double q = ((((z + 2.485846490142306297962E1) * z + 1.650270098316988542046E2) * z +
                        4.328810604912902668951E2) * z + 4.853903996359136964868E2) * z +
                      1.945506571482613964425E2;
-    double r = base + (t + (t * (z * p / q) + extra));  // atan(num/den) in [0, pi/4]
+    return base + (t + (t * (z * p / q) + extra));
+}
+
+// The kernel without the special-case test, written with selects only so that a loop over it
+// vectorises: valid when max(|x|, |y|) is finite and > 0 (else the result is meaningless; see
+// accurate_atan2_is_regular). Same arithmetic as accurate_atan2, bit for bit.
+inline double accurate_atan2_regular(double y, double x) {
+    const double ax = std::fabs(x), ay = std::fabs(y);
+    const bool swap = ay > ax;
+    const double num = swap ? ax : ay, den = swap ? ay : ax;  // 0 <= num <= den
+    double r = accurate_atan_first_octant(num, den);          // atan(num/den) in [0, pi/4]
     // Quadrants: pi/2 and pi in two parts (hi + lo) so the subtraction keeps full precision.
     constexpr double pio2_hi = 1.57079632679489655800E+00, pio2_lo = 6.12323399573676603587E-17;
     constexpr double pi_hi = 3.14159265358979311600E+00, pi_lo = 1.22464679914735317720E-16;

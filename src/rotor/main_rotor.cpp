@@ -7,6 +7,7 @@
 
 #include "model/model.hpp"
 #include "rotor/blade_element_sums.hpp"
+#include "rotor/flap_sincos.hpp"
 #include "rotor/tip_path_plane.hpp"
 
 namespace rotorsim::rotor {
@@ -128,17 +129,21 @@ MainRotorLoads MainRotor::loads(std::span<const double> x, const MainRotorContro
     const SegmentColumns segments = segments_.columns();
     const double s1 = std::sin(x[psi1]), c1 = std::cos(x[psi1]);
     double fx = 0, fy = 0, fz = 0, mx = 0, my = 0, mz = 0, hub_l = 0, hub_m = 0;
+    // Blade azimuths and flap angles first, so the flap trigonometry is one pass over the blades.
     for (int k = 0; k < nb; ++k) {
         const double sp = s1 * blade_c_[k] + c1 * blade_s_[k];
         const double cp = c1 * blade_c_[k] - s1 * blade_s_[k];
-        const double beta = b0 + b1s * sp + b1c * cp;
-        const double beta_dot = db0 + (db1s - Om * b1c) * sp + (db1c + Om * b1s) * cp;
-        const double sb = std::sin(beta), cb = std::cos(beta);
         out.blade_sin_psi[k] = sp;
         out.blade_cos_psi[k] = cp;
-        out.blade_beta[k] = beta;
-        out.blade_sin_beta[k] = sb;
-        out.blade_cos_beta[k] = cb;
+        out.blade_beta[k] = b0 + b1s * sp + b1c * cp;
+    }
+    flap_sincos(out.blade_beta.data(), static_cast<std::size_t>(nb), out.blade_sin_beta.data(),
+                out.blade_cos_beta.data());
+    for (int k = 0; k < nb; ++k) {
+        const double sp = out.blade_sin_psi[k], cp = out.blade_cos_psi[k];
+        const double beta = out.blade_beta[k];
+        const double beta_dot = db0 + (db1s - Om * b1c) * sp + (db1c + Om * b1s) * cp;
+        const double sb = out.blade_sin_beta[k], cb = out.blade_cos_beta[k];
         const double pi_c = pR * cp - qR * sp, pi_s = pR * sp + qR * cp;
         const double theta_k = u.theta0 + u.theta1s * sp + u.theta1c * cp - tan_d3_ * beta;
 
