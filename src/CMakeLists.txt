@@ -7,8 +7,10 @@ target_include_directories(rotorsim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rotorsim PUBLIC Eigen3::Eigen rotorsim_sundials rotorsim_toml)
 # The blade-element inner loop (issue 17) vectorises only when GCC may use the vector square root
 # and blends: neither flag changes a computed value (rotorsim never reads errno or the FP exception
-# flags). `#pragma GCC optimize` does not apply -fno-math-errno, hence the file property.
-set(ROTORSIM_VECTOR_LOOP_FLAGS -fno-math-errno -fno-trapping-math)
+# flags). Contraction fuses multiply-adds in its FMA clone (round-off only, see
+# rotor/blade_element_sums.hpp). `#pragma GCC optimize` does not apply -fno-math-errno, hence the
+# file property.
+set(ROTORSIM_VECTOR_LOOP_FLAGS -fno-math-errno -fno-trapping-math -ffp-contract=fast)
 set_source_files_properties(rotor/blade_element_sums.cpp PROPERTIES COMPILE_OPTIONS "${ROTORSIM_VECTOR_LOOP_FLAGS}")
 # Linked into FMUs: keep every symbol hidden so only fmi2* leave a .so.
 set_target_properties(rotorsim PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

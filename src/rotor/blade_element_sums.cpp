@@ -1,8 +1,9 @@
-// Compiled with -fno-math-errno -fno-trapping-math (src/CMakeLists.txt): GCC may then use the
-// vector square root and turn the selects of the element pass into vector blends. Neither flag
-// changes a computed value (no reassociation, no contraction, signed zeros and NaN kept); they only
+// Compiled with -fno-math-errno -fno-trapping-math -ffp-contract=fast (src/CMakeLists.txt): GCC
+// may then use the vector square root, turn the selects of the element pass into vector blends
+// and fuse multiply-adds where the CPU has FMA. The first two change no computed value (they only
 // stop GCC assuming that the program reads errno or the floating-point exception flags, which
-// rotorsim never does.
+// rotorsim never does); contraction changes round-off only (blade_element_sums.hpp). No
+// reassociation: signed zeros, NaN and the order of every sum are kept.
 #include "rotor/blade_element_sums.hpp"
 
 #include <algorithm>
@@ -19,11 +20,12 @@ namespace rotorsim::rotor {
 
 namespace {
 
-// An AVX2 clone beside the baseline one, picked by the loader (GNU ifunc) on x86-64 with GCC; one
-// version elsewhere. The clones compute the same IEEE operations (no FMA), so results never
-// depend on the CPU.
+// An x86-64-v3 clone (AVX2, FMA) beside the baseline one, picked by the loader (GNU ifunc) on
+// x86-64 with GCC; one version elsewhere. This file is compiled with -ffp-contract=fast, so the v3
+// clone fuses multiply-adds (measured: 8 % of the Puma's derivative evaluation); see the header
+// on what that does to the last bits.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define ROTORSIM_CPU_CLONES [[gnu::target_clones("avx2", "default")]]
+#define ROTORSIM_CPU_CLONES [[gnu::target_clones("arch=x86-64-v3", "default")]]
 #else
 #define ROTORSIM_CPU_CLONES
 #endif
@@ -55,7 +57,7 @@ struct SmallAnglePolar {
 
 // The common elements of segments [0, m): fn, ft, and general[i] = 1 where the element must be
 // recomputed by general_element (its fn, ft here are then meaningless). Straight-line code with
-// selects only, so that it vectorises; the clone for AVX2 CPUs is chosen when the library loads.
+// selects only, so that it vectorises; the clone for the CPU is chosen when the library loads.
 template <bool kPrandtlGlauert>
 ROTORSIM_CPU_CLONES void common_elements(
     const double* __restrict r, const double* __restrict rb, const double* __restrict twist,

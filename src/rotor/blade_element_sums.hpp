@@ -8,15 +8,19 @@
 //   alpha = theta + theta_tw(r) - atan2(U_P, U_T)                          (phi = atan2(U_P, U_T))
 //   f_n = q (C_l U_T - C_d U_P),     f_t = -q (C_l U_P + C_d U_T),        q = rho/2 U c dr.
 //
-// Why it is written this way (issue 17): the common element (small angle of attack, ordinary
-// velocities) goes through one straight-line pass over the segments with no branches and no
-// calls, which the compiler vectorises (4 doubles per AVX2 instruction where the CPU has it,
-// chosen at load time; SSE2 otherwise). Elements outside that case (|alpha| past the start of the
-// large-angle blend, reversed flow, zero/infinite/NaN velocity) are flagged and recomputed one by
-// one with the general section model. Every element's arithmetic is the same sequence of IEEE
-// operations in both paths and the sums are taken in segment order, so the result is bit for bit
-// what the straightforward loop gives, on any CPU (no fused multiply-add is generated: the AVX2
-// clone does not enable FMA).
+// Why it is written this way (issue 17): the common element (small angle of attack, air from
+// ahead within 45 deg, finite velocity) goes through one straight-line pass over the segments with
+// no branches and no calls, which the compiler vectorises: 4 doubles per instruction with AVX2 and
+// fused multiply-adds on x86-64-v3 CPUs (chosen when the library loads), SSE2 otherwise. Elements
+// outside that case (|alpha| past the start of the large-angle blend, reversed or steep flow,
+// zero/infinite/NaN velocity) are flagged and recomputed one by one with the general section
+// model. The sums are taken in segment order.
+// Rounding: the straightforward loop (std::atan2, no FMA) and this one differ by round-off only
+// (atan2 with one division, the contractions): 1e-13 of the sum of |terms| is the tested bound
+// (tests/unit/rotor/blade_element_sums_test.cpp), and the Puma and Bo105 trims, linear models and
+// FMU runs agree with the stored pre-vectorisation references to 4e-14 relative
+// (tests/regression). As with glibc's own FMA variants of sin, pow, atan2, the last bits depend
+// on whether the CPU has FMA; on one CPU the results are deterministic.
 #include <cstddef>
 #include <vector>
 
