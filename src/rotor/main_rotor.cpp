@@ -100,8 +100,14 @@ MainRotor::HubMount MainRotor::hub_mount(double shaft_tilt, const Eigen::Vector3
 
 MainRotorLoads MainRotor::loads(std::span<const double> x, const MainRotorControls& u,
                                 const vehicle::AirframeState& air, const HubMount& mount) const {
-    const Eigen::Matrix3d& t_hb = mount.t_hb;
     MainRotorLoads out;
+    loads(x, u, air, mount, out);
+    return out;
+}
+
+void MainRotor::loads(std::span<const double> x, const MainRotorControls& u, const vehicle::AirframeState& air,
+                      const HubMount& mount, MainRotorLoads& out) const {
+    const Eigen::Matrix3d& t_hb = mount.t_hb;
     const double s = p_.rotation_sense;
     const double Om = p_.rotor_speed, R = p_.radius, e = p_.hinge_offset;
     const int nb = p_.blade_count;
@@ -210,7 +216,6 @@ MainRotorLoads MainRotor::loads(std::span<const double> x, const MainRotorContro
     out.lambda1s = l1s;
     out.lambda1c = l1c;
     out.lambda_starboard = s * l1s;
-    return out;
 }
 
 void MainRotor::state_derivatives(std::span<const double> x, const MainRotorLoads& l,

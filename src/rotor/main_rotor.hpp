@@ -93,6 +93,10 @@ public:
     const HubMount& mount() const { return mount_; }
     MainRotorLoads loads(std::span<const double> x, const MainRotorControls& u, const vehicle::AirframeState& air,
                          const HubMount& mount) const;
+    // The same into an existing result (the vehicle's per-evaluation one): no copy of the whole
+    // MainRotorLoads per evaluation. Every field is written (blade arrays up to the blade count).
+    void loads(std::span<const double> x, const MainRotorControls& u, const vehicle::AirframeState& air,
+               const HubMount& mount, MainRotorLoads& out) const;
     // omega_dot_body = (p_dot, q_dot, r_dot) in body axes from the rigid body (r_dot is not used, §4.7).
     void state_derivatives(std::span<const double> x, const MainRotorLoads& l,
                            const Eigen::Vector3d& omega_dot_body, std::span<double> xdot) const {

@@ -91,9 +91,9 @@ void BladeElementRotor::evaluate(const ComponentContext& ctx, std::span<const do
         // v_ext: shift the air-relative velocity it sees by v_ext along the shaft (down, hub z).
         AirframeState air = ctx.air;
         air.velocity_air -= r.mount.t_hb.transpose() * Vec3(0.0, 0.0, external_inflow(ctx));
-        r.rotor = tilt_ ? rotor_.loads(x, u, air, r.mount) : rotor_.loads(x, u, air);
+        rotor_.loads(x, u, air, r.mount, r.rotor);
     } else {
-        r.rotor = tilt_ ? rotor_.loads(x, u, ctx.air, r.mount) : rotor_.loads(x, u, ctx.air);
+        rotor_.loads(x, u, ctx.air, r.mount, r.rotor);
     }
     const auto& l = r.rotor;
     r.loads = l.at_cg;
