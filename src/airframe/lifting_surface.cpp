@@ -5,6 +5,7 @@
 #include <numbers>
 #include <string>
 
+#include "math/accurate_atan2.hpp"
 #include "model/model.hpp"
 
 namespace rotorsim::airframe {
@@ -64,16 +65,17 @@ LiftingSurfaceOutput LiftingSurface::evaluate(const AirframeState& s, double was
     const int k = p_.plane == SurfacePlane::horizontal ? 2 : 1;  // normal-force axis
     const double uc = v.x(), wc = v[k];
     LiftingSurfaceOutput o;
-    o.flow_angle = std::atan2(wc, uc);
+    o.flow_angle = math::accurate_atan2(wc, uc);  // std::atan2 to a few 1e-16 rad, 3x cheaper
     o.alpha = wrap_pi(o.flow_angle + p_.incidence - wash);
     o.coefficients = coefficients(o.alpha);
     o.dynamic_pressure = 0.5 * s.density * (uc * uc + wc * wc);
     o.lift = o.dynamic_pressure * p_.area * o.coefficients.cl;
     o.drag = o.dynamic_pressure * p_.area * o.coefficients.cd;
-    // cos, sin of the flow angle atan2(wc, uc) = (uc, wc)/|(uc, wc)| (exact identity; atan2's own
-    // convention at the origin, where the loads are zero anyway).
+    // cos, sin of the flow angle atan2(wc, uc) = (uc, wc)/|(uc, wc)| (exact identity). At the
+    // origin lift and drag are zero (no dynamic pressure), so any unit direction gives the same
+    // zero force: (1, 0), without a sin and cos per evaluation in still air.
     const double vn = std::sqrt(uc * uc + wc * wc);
-    const double cg = vn > 0.0 ? uc / vn : std::cos(o.flow_angle), sg = vn > 0.0 ? wc / vn : std::sin(o.flow_angle);
+    const double cg = vn > 0.0 ? uc / vn : 1.0, sg = vn > 0.0 ? wc / vn : 0.0;
     Vec3 f = Vec3::Zero();
     f.x() = o.lift * sg - o.drag * cg;
     f[k] = -o.lift * cg - o.drag * sg;

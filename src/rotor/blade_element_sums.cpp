@@ -14,7 +14,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "rotor/fast_atan2.hpp"
+#include "math/accurate_atan2.hpp"
 
 namespace rotorsim::rotor {
 
@@ -41,7 +41,7 @@ void general_element(const SegmentColumns& s, std::size_t j, const BladeElementK
     const double ut = b.at + s.rb[j] * b.bt - vi * b.kt;
     const double up = b.ap + s.rb[j] * b.bp + vi * b.kp;
     // Zero, infinite or NaN velocity: std::atan2's own conventions.
-    const double phi = accurate_atan2_is_regular(up, ut) ? accurate_atan2_regular(up, ut) : std::atan2(up, ut);
+    const double phi = math::accurate_atan2_is_regular(up, ut) ? math::accurate_atan2_regular(up, ut) : std::atan2(up, ut);
     const double alpha = b.theta + s.twist[j] - phi;
     const double uu = std::sqrt(ut * ut + up * up);
     const SectionCoefficients co = section_coefficients(polar, alpha, uu * inv_a);
@@ -73,7 +73,7 @@ ROTORSIM_CPU_CLONES void common_elements(
         // and finite, where atan2(U_P, U_T) is the first-octant kernel with U_P's sign (exactly
         // what accurate_atan2_regular computes there, without its quadrant selects).
         const double ay = std::fabs(up);
-        const double phi = std::copysign(accurate_atan_first_octant(ay, ut), up);
+        const double phi = std::copysign(math::accurate_atan_first_octant(ay, ut), up);
         const double a = theta + twist[i] - phi - p.zero_lift;
         // Comparisons that are false for NaN: NaN goes to the general path.
         const bool common = (ut > 0.0) & (ut < std::numeric_limits<double>::infinity()) & (ay <= ut) &

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "math/accurate_atan2.hpp"
+
 namespace rotorsim::rotor {
 
 MassFlow mass_flow(const InflowParameters& p, double lambda0, const Eigen::Vector3d& mu) {
@@ -11,21 +13,29 @@ MassFlow mass_flow(const InflowParameters& p, double lambda0, const Eigen::Vecto
     f.mu_ir = lambda0 - mu.z();
     f.nu0 = std::fmax(std::sqrt(mu_ar2 + f.mu_ir * f.mu_ir), p.min_mass_flow);
     f.nu1 = (mu_ar2 + f.mu_ir * (f.mu_ir + lambda0)) / f.nu0;
-    const double chi = std::atan2(mu_ar, f.mu_ir);
+    const double chi = math::accurate_atan2(mu_ar, f.mu_ir);
     f.wake_skew_clipped = chi > p.max_wake_skew;
     f.wake_skew = f.wake_skew_clipped ? p.max_wake_skew : chi;
-    f.sideslip = mu_ar > 0.0 ? std::atan2(mu.y(), mu.x()) : 0.0;
+    // Without tan and atan2 per evaluation (issue 17), by exact identities: below the clip
+    // (chi <= chi_max < 90 deg, so mu_ir >= 0) tan(chi/2) = mu_ar/(sqrt(mu_ar^2 + mu_ir^2) + mu_ir);
+    // the sideslip rotation is (mu_x, mu_y)/mu_ar.
+    const double hyp = std::sqrt(mu_ar2 + f.mu_ir * f.mu_ir);
+    f.tan_half_skew = f.wake_skew_clipped ? std::tan(0.5 * p.max_wake_skew) : (hyp > 0.0 ? mu_ar / (hyp + f.mu_ir) : 0.0);
+    if (mu_ar > 0.0) {
+        f.cos_sideslip = mu.x() / mu_ar;
+        f.sin_sideslip = mu.y() / mu_ar;
+    }
     return f;
 }
 
 Eigen::Matrix3d pitt_peters_gain_matrix(const MassFlow& f) {
-    const double zeta = std::tan(0.5 * f.wake_skew);
+    const double zeta = f.tan_half_skew;
     const double k = 15.0 * std::numbers::pi / 64.0 * zeta;
     Eigen::Matrix3d l;
     l << 0.5, 0.0, -k,
          0.0, 2.0 * (1.0 + zeta * zeta), 0.0,
          k, 0.0, 2.0 * (1.0 - zeta * zeta);
-    const double cl = std::cos(f.sideslip), sl = std::sin(f.sideslip);
+    const double cl = f.cos_sideslip, sl = f.sin_sideslip;
     Eigen::Matrix3d t;
     t << 1.0, 0.0, 0.0,
          0.0, cl, sl,
@@ -42,10 +52,10 @@ void inflow_derivatives(const InflowParameters& p, const MassFlow& f, double ome
             // v = L_Lambda^-1 lambda in closed form (exact algebra, no 3x3 inverse per call):
             // L_Lambda = T^T L_PP T with T orthogonal, so L_Lambda^-1 = T^T L_PP^-1 T, and L_PP is
             // block diagonal: the scalar 2 (1 + zeta^2) and the (0, 2) block [0.5 -k; k 2 (1 - zeta^2)].
-            const double zeta = std::tan(0.5 * f.wake_skew);
+            const double zeta = f.tan_half_skew;
             const double k = 15.0 * std::numbers::pi / 64.0 * zeta;
             const double l00 = 0.5, l11 = 2.0 * (1.0 + zeta * zeta), l22 = 2.0 * (1.0 - zeta * zeta);
-            const double cl = std::cos(f.sideslip), sl = std::sin(f.sideslip);
+            const double cl = f.cos_sideslip, sl = f.sin_sideslip;
             const double w0 = lambda(0), w1 = cl * lambda(1) + sl * lambda(2), w2 = -sl * lambda(1) + cl * lambda(2);
             const double inv_det = 1.0 / (l00 * l22 + k * k);
             const double u0 = (l22 * w0 + k * w2) * inv_det, u1 = w1 / l11, u2 = (l00 * w2 - k * w0) * inv_det;

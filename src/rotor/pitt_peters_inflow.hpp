@@ -33,7 +33,10 @@ struct MassFlow {
     double mu_ir = 0.0;         // lambda0 - mu_z (total flow through the disc)
     double wake_skew = 0.0;     // chi after the clip, rad
     bool wake_skew_clipped = false;
-    double sideslip = 0.0;      // Lambda = atan2(mu_y, mu_x), 0 when mu_ar = 0
+    double tan_half_skew = 0.0;  // zeta = tan(chi/2), chi after the clip
+    // The sideslip Lambda = atan2(mu_y, mu_x) (0 when mu_ar = 0) as the rotation's cos and sin,
+    // which is all the gain matrix uses: mu_x/mu_ar, mu_y/mu_ar.
+    double cos_sideslip = 1.0, sin_sideslip = 0.0;
 };
 MassFlow mass_flow(const InflowParameters& p, double lambda0, const Eigen::Vector3d& mu);
 

@@ -99,7 +99,7 @@ RigidRotorLoads RigidRotor::loads(const RigidRotorInput& in) const {
             const double r = r_[j];
             const double ut = ut0 + (omega - in.r) * r;
             const double up = in.axial_inflow + (harmonic - rate_s) * r;
-            const double phi = accurate_atan2(up, ut);  // std::atan2 to a few 1e-16 rad, 3x cheaper
+            const double phi = math::accurate_atan2(up, ut);  // std::atan2 to a few 1e-16 rad, 3x cheaper
             const double theta = theta_cyc + p_.twist * r / p_.radius;
             const double u2 = ut * ut + up * up;
             if (!(u2 > 0.0)) continue;  // an element at rest in the air carries nothing

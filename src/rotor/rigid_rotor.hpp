@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "rotor/blade_section_aerodynamics.hpp"
-#include "rotor/fast_atan2.hpp"
+#include "math/accurate_atan2.hpp"
 
 namespace rotorsim::rotor {
 

@@ -150,9 +150,10 @@ Comparison compare_series(const std::vector<NamedSeries>& reference, const std::
                 continue;
             }
             if (r.kind == SeriesKind::real && is_residual && is_residual(r.name)) {
-                if (!(std::abs(av) <= kResidualGrowth * scale))
+                if (!(std::abs(av) <= kResidualGrowth * std::max(scale, kResidualFloor)))
                     note(where + ": residual " + format17(av) + " is more than " + format17(kResidualGrowth) +
-                         " times the reference series' largest " + format17(scale));
+                         " times max(the reference series' largest " + format17(scale) + ", " +
+                         format17(kResidualFloor) + ")");
                 continue;
             }
             const double bound = std::max(std::abs(bv), scale);

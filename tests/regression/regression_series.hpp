@@ -49,8 +49,12 @@ struct Comparison {
 
 // How far a residual series (what an iteration left over: pure round-off of the equations it drives
 // to zero) may grow and still count as the same converged result: its entries are compared by
-// magnitude, |a| <= kResidualGrowth * (the reference series' largest magnitude), not by value.
+// magnitude, |a| <= kResidualGrowth * max(the reference series' largest magnitude, kResidualFloor),
+// not by value. The floor: the residuals are of equations whose terms are of order 1-100 (SI
+// accelerations, the trim's weighted residuals), whose round-off is 1e-16-1e-14; 1e-14 is about
+// 50 ulp of 1 and 1e-4 of the trims' tolerance (1e-10), so a residual under it says nothing.
 inline constexpr double kResidualGrowth = 10.0;
+inline constexpr double kResidualFloor = 1e-14;
 
 // Compares `actual` with `reference` by series name. Every reference series must be present with
 // the same kind and length, and no series may be added unless `allow_added` (an FMU may gain

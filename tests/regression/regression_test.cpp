@@ -19,10 +19,13 @@
 // differently from the scalar loop): every value is still compared to 1e-12 relative, but the
 // residual series (residual.* and output.trim_residual: what Newton left over, 1e-16 to 3e-10,
 // round-off of equations driven to zero) are compared by magnitude: each entry at most
-// kResidualGrowth (10) times the reference series' largest. A trim that converged less well or to
-// another point fails that or the 1e-12 test of its states. Measured when the rule was introduced:
-// the residual maxima changed by factors 1.0-1.33, everything else by at most 4e-14 relative (the
-// 80 m/s linear models; trims 7e-15, FMU runs 3e-15).
+// kResidualGrowth (10) times max(the reference series' largest, kResidualFloor = 1e-14; see
+// regression_series.hpp). A trim that converged less well or to another point fails that or the
+// 1e-12 test of its states. Measured with the vectorised rotor and airframe atan2: the residual
+// maxima of the trim tables changed by factors 0.6-3, the FMU's trim_residual output went from
+// 6.7e-16 to 7.1e-15 (both round-off of weighted residuals of order 1); states and outputs moved
+// by at most 8.4e-13 relative (trim state.lambda1s, in line with the 9.6e-13 a one-ulp mass change
+// gives), everything else by 4e-14 or less.
 //
 // On a mismatch: the recomputed values are in <build>/tests/regression/actual/<file>, to diff
 // against tests/regression/references/<file>. Fix the code, not the references.
@@ -131,7 +134,7 @@ TEST(RegressionComparison, sees_a_1e_9_change_of_one_entry_and_accepts_1e_13) {
     EXPECT_TRUE(std::isnan(back[0].values[4]));
 }
 
-TEST(RegressionComparison, judges_a_residual_series_by_magnitude_up_to_10_times_its_largest_entry) {
+TEST(RegressionComparison, judges_a_residual_series_by_magnitude_up_to_10_times_its_largest_entry_or_the_floor) {
     // A residual series (what an iteration left over) is judged by magnitude: it may change by any
     // amount up to kResidualGrowth times the reference series' largest entry, not beyond.
     const std::vector<NamedSeries> res = {NamedSeries::real("residual.u", {1e-15, -3e-12, 0.0})};
@@ -142,6 +145,13 @@ TEST(RegressionComparison, judges_a_residual_series_by_magnitude_up_to_10_times_
     EXPECT_TRUE(compare_series(res, r2, kRelativeTolerance, 20, false, is_residual).ok());
     r2[0].values[2] = 3.1e-11;
     EXPECT_FALSE(compare_series(res, r2, kRelativeTolerance, 20, false, is_residual).ok());
+    // A reference at the round-off floor: growth is judged against the floor (1e-14) instead.
+    const std::vector<NamedSeries> tiny = {NamedSeries::real("residual.w", {6.7e-16})};
+    auto t2 = tiny;
+    t2[0].values[0] = 7.1e-15;
+    EXPECT_TRUE(compare_series(tiny, t2, kRelativeTolerance, 20, false, is_residual).ok());
+    t2[0].values[0] = 1.1e-13;
+    EXPECT_FALSE(compare_series(tiny, t2, kRelativeTolerance, 20, false, is_residual).ok());
     r2[0].values[2] = std::nan("");
     EXPECT_FALSE(compare_series(res, r2, kRelativeTolerance, 20, false, is_residual).ok());
 }

@@ -58,7 +58,8 @@ TEST(PittPetersInflow, front_loading_lowers_lambda1c_and_raises_lambda0_spec_5_6
 TEST(PittPetersInflow, sideward_flight_gives_more_inflow_downwind_and_no_cosine_term_spec_5_6_P) {
     InflowParameters p;
     const auto f = mass_flow(p, 0.03, Vec3(0.0, 0.1, 0.0));
-    EXPECT_NEAR(f.sideslip, 0.5 * kPi, 1e-15);
+    EXPECT_NEAR(f.cos_sideslip, 0.0, 1e-15);  // Lambda = 90 deg
+    EXPECT_NEAR(f.sin_sideslip, 1.0, 1e-15);
     const Vec3 lam = steady_fixed_mass_flow(p, f, Vec3(0.006, 0.0, 0.0));
     EXPECT_LT(lam(1), 0.0);
     EXPECT_NEAR(lam(2), 0.0, 1e-15);
@@ -217,5 +218,30 @@ TEST(PittPetersInflow, harmonic_inflow_gain_and_sign_for_a_lateral_load_both_sen
         EXPECT_GT(a.x[MainRotor::lambda1s], 0.0);  // extra lift at psi = 90 deg -> lambda1s > 0
         EXPECT_NEAR(a.x[MainRotor::lambda1s], 0.0065, 0.00005);
         EXPECT_NEAR(gain, 0.634, 0.01 * 0.634);
+    }
+}
+
+// The identities that replace tan and atan2 in mass_flow (issue 17): zeta = tan(chi/2) and the
+// sideslip rotation (cos, sin) = (mu_x, mu_y)/mu_ar, against the trigonometric definitions.
+TEST(PittPetersInflow, half_skew_tangent_and_sideslip_rotation_match_their_trigonometric_definitions) {
+    InflowParameters p;
+    for (double mu_ar : {0.0, 1e-6, 0.05, 0.2, 0.4}) {
+        for (double lambda0 : {0.001, 0.02, 0.06}) {
+            for (double mu_z : {-0.05, 0.0, 0.03, 0.1}) {
+                for (double side : {0.0, 0.7, -2.5}) {
+                    const Vec3 mu(mu_ar * std::cos(side), mu_ar * std::sin(side), mu_z);
+                    const auto f = mass_flow(p, lambda0, mu);
+                    EXPECT_NEAR(f.tan_half_skew, std::tan(0.5 * f.wake_skew), 1e-15 * (1.0 + f.tan_half_skew))
+                        << mu_ar << " " << lambda0 << " " << mu_z;
+                    if (mu_ar > 0.0) {
+                        EXPECT_NEAR(f.cos_sideslip, std::cos(side), 2e-16);
+                        EXPECT_NEAR(f.sin_sideslip, std::sin(side), 2e-16);
+                    } else {
+                        EXPECT_EQ(f.cos_sideslip, 1.0);
+                        EXPECT_EQ(f.sin_sideslip, 0.0);
+                    }
+                }
+            }
+        }
     }
 }

@@ -1,5 +1,5 @@
 #pragma once
-// atan2 for the blade-element inner loop: the Cephes (Moshier) double-precision arctangent
+// atan2 for the inner loops (blade elements, airframe flow angles): the Cephes (Moshier) double-precision arctangent
 // (reduction to |t| <= 0.66 by atan t = pi/4 + atan((t - 1)/(t + 1)), then the degree 4/5 rational
 // fit x + x z P(z)/Q(z), z = x^2, quoted peak relative error 1.8e-16), extended to all quadrants.
 // It is not an approximation in the engineering sense: over the full range its error against
@@ -11,7 +11,7 @@
 #include <cmath>
 #include <limits>
 
-namespace rotorsim::rotor {
+namespace rotorsim::math {
 
 // atan(num/den) in [0, pi/4] for 0 <= num <= den with den finite and > 0: the first-octant
 // kernel, selects only (no branch), so that a loop over it vectorises.
@@ -59,4 +59,4 @@ inline double accurate_atan2(double y, double x) {
     return accurate_atan2_regular(y, x);
 }
 
-}  // namespace rotorsim::rotor
+}  // namespace rotorsim::math

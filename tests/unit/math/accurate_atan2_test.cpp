@@ -5,10 +5,10 @@
 #include <limits>
 #include <random>
 
-#include "rotor/fast_atan2.hpp"
+#include "math/accurate_atan2.hpp"
 
-using rotorsim::rotor::accurate_atan2;
-using rotorsim::rotor::accurate_atan2_regular;
+using rotorsim::math::accurate_atan2;
+using rotorsim::math::accurate_atan2_regular;
 
 TEST(AccurateAtan2, matches_std_atan2_to_1e_15_rad_in_all_quadrants_and_scales) {
     std::mt19937_64 g(12345);
