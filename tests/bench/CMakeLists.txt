@@ -27,12 +27,32 @@ find_package(benchmark REQUIRED)
 rotorsim_add_bench(bench_helicopter_eval bench_helicopter_eval.cpp)
 target_link_libraries(bench_helicopter_eval PRIVATE rotorsim benchmark::benchmark)
 
-# Puma.fmu's real-time factor through the C ABI, against the native model in the same process.
-rotorsim_add_bench(bench_puma_fmu bench_puma_fmu.cpp ${CMAKE_SOURCE_DIR}/tests/fmu/fmu_loader.cpp)
-target_include_directories(bench_puma_fmu PRIVATE ${CMAKE_SOURCE_DIR}/tests/fmu)
-target_link_libraries(bench_puma_fmu PRIVATE rotorsim rotorsim_modeldesc rotorsim_fmi2_headers PkgConfig::LIBZIP ${CMAKE_DL_LIBS})
-target_compile_definitions(bench_puma_fmu PRIVATE ROTORSIM_PUMA_FMU="${ROTORSIM_FMU_DIR}/Puma.fmu")
-add_dependencies(bench_puma_fmu Puma_fmu)
+# What the vehicle benchmarks share (vehicle_runs.hpp): each vehicle of bench_vehicles.hpp through
+# its FMU's C ABI and natively. Depends on every vehicle FMU target that exists (the R50 and XV15
+# targets once those vehicles land).
+add_library(bench_vehicle_runs STATIC vehicle_runs.cpp ${CMAKE_SOURCE_DIR}/tests/fmu/fmu_loader.cpp)
+target_include_directories(bench_vehicle_runs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests/fmu)
+target_link_libraries(bench_vehicle_runs PUBLIC rotorsim rotorsim_modeldesc rotorsim_fmi2_headers fmt::fmt
+                      PkgConfig::LIBZIP ${CMAKE_DL_LIBS})
+target_compile_definitions(bench_vehicle_runs PRIVATE ROTORSIM_FMU_DIR="${ROTORSIM_FMU_DIR}")
+foreach(fmu Puma Bo105 Coaxial DuctedFan R50 XV15)
+  if(TARGET ${fmu}_fmu)
+    add_dependencies(bench_vehicle_runs ${fmu}_fmu)
+  endif()
+endforeach()
+
+# Puma.fmu's real-time factor through the C ABI, against the native model in the same process,
+# and the derivative evaluation along the same flight (issue 17 goals: 300x, 0.6 us).
+rotorsim_add_bench(bench_puma_fmu bench_puma_fmu.cpp)
+target_link_libraries(bench_puma_fmu PRIVATE bench_vehicle_runs)
+
+# The same for every vehicle (--tsv for summary.sh; --digest: bitwise trajectory fingerprints).
+rotorsim_add_bench(bench_vehicle_fmu bench_vehicle_fmu.cpp)
+target_link_libraries(bench_vehicle_fmu PRIVATE bench_vehicle_runs)
+
+# Every vehicle's derivative evaluation along its trimmed flight (Google Benchmark).
+rotorsim_add_bench(bench_vehicle_eval bench_vehicle_eval.cpp)
+target_link_libraries(bench_vehicle_eval PRIVATE bench_vehicle_runs benchmark::benchmark)
 
 # Puma trim sweep, 41 points 0-80 m/s (issue 4 goal: under 1 s).
 rotorsim_add_bench(bench_trim_sweep bench_trim_sweep.cpp)
