@@ -89,6 +89,9 @@ void Slave::create_model() {
     table_ = VariableTable{};
     model_ = definition_.make_model(resource_dir_);
     definition_.bind_variables(*model_, table_);
+    real_inputs_.clear();
+    for (const auto& v : table_.all())
+        if (v.type == VarType::Real && v.causality == Causality::input) real_inputs_.push_back(&v);
 }
 
 fmi2Status Slave::log(fmi2Status status, const std::string& message) {
@@ -316,9 +319,9 @@ fmi2Status Slave::set_string(const fmi2ValueReference vr[], size_t n, const fmi2
 // ---- step ----------------------------------------------------------------------------------
 
 void Slave::check_finite_inputs() const {
-    for (const auto& v : table_.all())
-        if (v.type == VarType::Real && v.causality == Causality::input && !std::isfinite(v.real()))
-            throw model::ModelError("input " + v.name + " is not finite (" + std::to_string(v.real()) + ")");
+    for (const Variable* v : real_inputs_)
+        if (!std::isfinite(v->real()))
+            throw model::ModelError("input " + v->name + " is not finite (" + std::to_string(v->real()) + ")");
 }
 
 void Slave::integrate(double t0, double t1, std::vector<double>& x) {
@@ -354,10 +357,10 @@ fmi2Status Slave::do_step(double current_time, double step_size) {
     try {
         check_finite_inputs();
         // Integrate a copy: on failure the last good state and outputs stay readable.
-        std::vector<double> x = x_;
-        integrate(current_time, t_end, x);
-        model_->end_of_step(current_time, t_end, x);
-        x_ = std::move(x);
+        x_step_ = x_;
+        integrate(current_time, t_end, x_step_);
+        model_->end_of_step(current_time, t_end, x_step_);
+        x_.swap(x_step_);
         time_ = t_end;
         update_outputs();
     } catch (const std::exception& e) {

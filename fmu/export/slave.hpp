@@ -95,6 +95,8 @@ private:
     double stop_time_ = 0.0;
     double time_ = 0.0;
     std::vector<double> x_;
+    std::vector<double> x_step_;                // the state a step integrates (scratch, no allocation per step)
+    std::vector<const Variable*> real_inputs_;  // checked for finiteness before every step
     std::unique_ptr<ode::CvodeIntegrator> cvode_;
     std::unique_ptr<ode::Rk4Integrator> rk4_;
     std::vector<std::string> string_results_;  // keeps fmi2GetString results alive until the next call

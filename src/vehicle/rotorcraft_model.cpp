@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 
 #include "math/atmosphere.hpp"
@@ -119,6 +120,7 @@ void RotorcraftModel::initialize(double) {
     }
     state_size_ = offset;
     evaluation_.results = results_;
+    output_evaluation_.valid = false;
     for (const auto& d : configuration_.components)
         if (!d.state_names.empty()) {
             const std::size_t k = &d - configuration_.components.data();
@@ -202,6 +204,7 @@ DeckState RotorcraftModel::deck_state() const {
 
 const RotorcraftModel::Evaluation& RotorcraftModel::evaluate(std::span<const double> x, std::span<double> xdot) const {
     Evaluation& e = evaluation_;
+    output_evaluation_.valid = false;  // the scratch below no longer belongs to it
     // Spec §2.2 step 1-2: atmosphere, attitude, air-relative velocity.
     const math::Quaternion eta(x[RigidBody::kEta0], x[RigidBody::kEta1], x[RigidBody::kEta2], x[RigidBody::kEta3]);
     const Eigen::Matrix3d c_be = math::dcm_earth_to_body(eta);
@@ -250,7 +253,32 @@ const RotorcraftModel::Evaluation& RotorcraftModel::evaluate(std::span<const dou
     return e;
 }
 
-void RotorcraftModel::derivatives(double, std::span<const double> x, std::span<double> xdot) const { evaluate(x, xdot); }
+void RotorcraftModel::input_values(std::vector<double>& v) const {
+    v.assign(control_values_.begin(), control_values_.end());
+    v.insert(v.end(), {wind_north, wind_east, wind_down, deck_north, deck_east, deck_down, deck_velocity_north,
+                       deck_velocity_east, deck_velocity_down, deck_roll, deck_pitch, deck_heading, deck_rate_p,
+                       deck_rate_q, deck_rate_r, static_cast<double>(contact_mode), ground_altitude});
+}
+
+namespace {
+// Bitwise, not ==: -0.0 and 0.0 may evaluate differently (atan2), and a NaN never matches.
+bool bitwise_equal(std::span<const double> a, std::span<const double> b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size_bytes()) == 0;
+}
+}  // namespace
+
+void RotorcraftModel::derivatives(double, std::span<const double> x, std::span<double> xdot) const {
+    OutputEvaluation& o = output_evaluation_;
+    if (o.valid && bitwise_equal(x, o.x)) {
+        input_values(input_scratch_);
+        if (bitwise_equal(input_scratch_, o.inputs)) {
+            std::copy(o.xdot.begin(), o.xdot.end(), xdot.begin());
+            ++derivative_reuses_;
+            return;
+        }
+    }
+    evaluate(x, xdot);
+}
 
 void RotorcraftModel::end_of_step(double, double, std::span<double> x) {
     // Spec §9.2: renormalise the quaternion after each accepted step.
@@ -261,8 +289,13 @@ void RotorcraftModel::end_of_step(double, double, std::span<double> x) {
 }
 
 void RotorcraftModel::update_outputs(double, std::span<const double> x) {
-    std::vector<double> xdot(x.size());
-    const Evaluation& e = evaluate(x, xdot);
+    OutputEvaluation& o = output_evaluation_;
+    o.xdot.resize(x.size());
+    const Evaluation& e = evaluate(x, o.xdot);
+    o.x.assign(x.begin(), x.end());
+    input_values(o.inputs);
+    o.valid = true;
+    const std::vector<double>& xdot = o.xdot;
     const math::Quaternion eta(x[6], x[7], x[8], x[9]);
     const Eigen::Matrix3d c_be = math::dcm_earth_to_body(eta);
     const math::EulerAngles euler = math::euler_from_quaternion(eta);

@@ -51,6 +51,8 @@ public:
     double ground_altitude = 0.0;               // m, ground plane for contact_mode = ground
 
     // ---- inputs common to every rotorcraft (the pilot controls: control()) ----
+    // Every input that evaluate() reads must be in input_values() too (the output evaluation's
+    // derivatives are reused only while all of them are unchanged; tests/unit/ode checks each).
     double wind_north = 0, wind_east = 0, wind_down = 0;       // m/s, earth axes
     double deck_north = 0, deck_east = 0, deck_down = 0;       // landing spot, earth axes, m
     double deck_velocity_north = 0, deck_velocity_east = 0, deck_velocity_down = 0;  // m/s
@@ -129,6 +131,8 @@ public:
     // The component channels the mixing gives for the current pilot controls (airspeed-scheduled
     // gains at the airspeed of the last evaluation).
     std::span<const double> channels(std::size_t k) const;
+    // How many derivatives() calls reused the output evaluation instead of evaluating (see below).
+    std::size_t derivative_reuses() const { return derivative_reuses_; }
 
 private:
     void mix(double airspeed) const;
@@ -148,6 +152,19 @@ private:
     mutable std::vector<std::unique_ptr<ComponentResult>> results_;
     mutable double mixed_airspeed_ = 0.0;
     mutable Evaluation evaluation_;
+    // The derivatives update_outputs() evaluated, at its state and inputs. The next step's first
+    // RK4 stage evaluates at exactly that state, so derivatives() returns them instead while the
+    // state and every input are bitwise the same and no other evaluation has overwritten the
+    // scratch since (one evaluation fewer per communication step, results unchanged: issue 17).
+    struct OutputEvaluation {
+        bool valid = false;
+        std::vector<double> x, xdot, inputs;
+    };
+    mutable OutputEvaluation output_evaluation_;
+    mutable std::vector<double> input_scratch_;
+    mutable std::size_t derivative_reuses_ = 0;
+    // Everything evaluate() reads besides the states and what initialize() builds.
+    void input_values(std::vector<double>& v) const;
 };
 
 }  // namespace rotorsim::vehicle
