@@ -71,3 +71,8 @@ rotorsim_add_bench(bench_sweep bench_sweep.cpp)
 target_compile_definitions(bench_sweep PRIVATE BENCH_MASTER="$<TARGET_FILE:rotorsim-master>"
   BENCH_SSP="${ROTORSIM_SCENARIO_OUT}/ship_landing.ssp")
 add_dependencies(bench_sweep rotorsim-master ship_landing_ssp)
+
+# Issue 17: the accuracy cost of fewer azimuth steps and of Heun's method against RK4 at 200
+# steps/rev (Puma doublets and trim drift); prints the numbers, changes no default.
+rotorsim_add_bench(bench_integration_accuracy bench_integration_accuracy.cpp)
+target_link_libraries(bench_integration_accuracy PRIVATE bench_vehicle_runs)
