@@ -64,6 +64,9 @@ std::string escape_for_logger(const std::string& s) {
     return out;
 }
 
+// Value references below this are looked up in a dense index (Slave::by_reference_).
+constexpr fmi2ValueReference kDenseReferences = 1u << 16;
+
 bool close_enough(double a, double b) {
     return std::abs(a - b) <= 1e-9 * std::max(1.0, std::max(std::abs(a), std::abs(b)));
 }
@@ -90,8 +93,14 @@ void Slave::create_model() {
     model_ = definition_.make_model(resource_dir_);
     definition_.bind_variables(*model_, table_);
     real_inputs_.clear();
-    for (const auto& v : table_.all())
+    for (auto& index : by_reference_) index.clear();
+    for (const auto& v : table_.all()) {
         if (v.type == VarType::Real && v.causality == Causality::input) real_inputs_.push_back(&v);
+        if (v.vr >= kDenseReferences) continue;  // found through the table (a data file may number anything)
+        auto& index = by_reference_[static_cast<int>(v.type)];
+        if (index.size() <= v.vr) index.resize(v.vr + 1, nullptr);
+        index[v.vr] = &v;
+    }
 }
 
 fmi2Status Slave::log(fmi2Status status, const std::string& message) {
@@ -209,7 +218,9 @@ fmi2Status Slave::reset() {
 }
 
 const Variable* Slave::lookup(VarType type, fmi2ValueReference vr, const char* function) {
-    const Variable* v = table_.find(type, vr);
+    const auto& index = by_reference_[static_cast<int>(type)];
+    // Every reference below the index's size is in it; the others only the table knows.
+    const Variable* v = vr < index.size() ? index[vr] : table_.find(type, vr);
     if (!v) log(fmi2Error, std::string(function) + ": unknown value reference " + std::to_string(vr) +
                                " for type " + to_string(type));
     return v;

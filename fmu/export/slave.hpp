@@ -97,6 +97,10 @@ private:
     std::vector<double> x_;
     std::vector<double> x_step_;                // the state a step integrates (scratch, no allocation per step)
     std::vector<const Variable*> real_inputs_;  // checked for finiteness before every step
+    // The variables by type and value reference (nullptr: none): fmi2Get/Set look each one up
+    // every communication step, and a map lookup per variable cost ~1 % of a Puma step.
+    // Only references below 65536 (kDenseReferences); the rest through table_.find().
+    std::vector<const Variable*> by_reference_[4];
     std::unique_ptr<ode::CvodeIntegrator> cvode_;
     std::unique_ptr<ode::Rk4Integrator> rk4_;
     std::vector<std::string> string_results_;  // keeps fmi2GetString results alive until the next call
