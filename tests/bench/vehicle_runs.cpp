@@ -64,12 +64,14 @@ IntegrationSettings integration_settings(const vehicle::RotorcraftModel& m, doub
     s.step = m.fixed_step();
     // As ode::Rk4Integrator cuts an interval.
     s.steps_per_communication = static_cast<long>(std::max(1.0, std::ceil(communication_step / s.step - 1e-9)));
-    s.evaluations_per_second = (4.0 * static_cast<double>(s.steps_per_communication) + 1.0) / communication_step;
+    // Four per RK4 step; the output evaluation at each communication point serves the next step's
+    // first stage while the inputs are held (RotorcraftModel::derivatives), one more if they changed.
+    s.evaluations_per_second = 4.0 * static_cast<double>(s.steps_per_communication) / communication_step;
     bool azimuth = false;
     for (std::size_t k = 0; k < m.component_count(); ++k) azimuth = azimuth || m.component(k).azimuth_rate() > 0;
-    s.text = azimuth ? fmt::format("RK4, {} azimuth steps/rev", m.azimuth_steps) : std::string("RK4, component step");
-    s.text += fmt::format(" (h = {:.3f} ms, {} steps per {:g} s; {:.0f} evaluations per simulated s, outputs included)",
-                          1e3 * s.step, s.steps_per_communication, communication_step, s.evaluations_per_second);
+    s.text = azimuth ? fmt::format("RK4, {} steps/rev", m.azimuth_steps) : std::string("RK4, component step");
+    s.text += fmt::format(", h = {:.3f} ms, {} steps per {:g} s, {:.0f} evaluations/s", 1e3 * s.step,
+                          s.steps_per_communication, communication_step, s.evaluations_per_second);
     return s;
 }
 

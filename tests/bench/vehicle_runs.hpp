@@ -29,8 +29,8 @@ std::unique_ptr<analysis::TrimmedRotorcraftModel> make_native(const BenchVehicle
 struct IntegrationSettings {
     double step = 0.0;              // s, the model's fixed_step()
     long steps_per_communication = 0;
-    double evaluations_per_second;  // derivative evaluations per simulated second, outputs included
-    std::string text;               // e.g. "RK4, 200 azimuth steps/rev (h = 1.163 ms, 9 steps per 0.01 s)"
+    double evaluations_per_second;  // derivative evaluations per simulated second, inputs held
+    std::string text;               // e.g. "RK4, 200 steps/rev, h = 1.164 ms, 9 steps per 0.01 s, 3600 evaluations/s"
 };
 IntegrationSettings integration_settings(const vehicle::RotorcraftModel& m, double communication_step);
 
