@@ -23,6 +23,7 @@ done
 if [ "$sweep" = 1 ] && [ ! -x "$bench/bench_sweep" ]; then
   echo "summary.sh: $bench/bench_sweep is not built (cmake --build $build --target bench_sweep)" >&2; exit 1
 fi
+load_before=$(cut -d' ' -f1-3 /proc/loadavg)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 # The benchmarks write their scratch files in the working directory: run them in the bench folder.
@@ -31,7 +32,7 @@ trap 'rm -rf "$tmp"' EXIT
 (cd "$bench" && ./bench_ship_landing) > "$tmp/ship.txt"
 [ "$sweep" = 1 ] && (cd "$bench" && ./bench_sweep) > "$tmp/sweep.txt"
 
-echo "Measured $(date -u '+%Y-%m-%d %H:%M UTC'), load average $(cut -d' ' -f1-3 /proc/loadavg), $(nproc) cores; best of 3 runs each."
+echo "Measured $(date -u '+%Y-%m-%d %H:%M UTC') on $(nproc) cores, load average $load_before before and $(cut -d' ' -f1-3 /proc/loadavg) after (wall-clock figures: best of 3 runs each)."
 echo
 echo "| vehicle | integration (default) | us/eval | x real time native | x real time FMU | FMU/native |"
 echo "|---|---|---|---|---|---|"

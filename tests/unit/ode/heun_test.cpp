@@ -29,8 +29,10 @@ TEST(Heun, is_second_order_on_exponential_decay) {
 }
 
 TEST(Heun, refuses_a_non_finite_state_and_leaves_x_unchanged) {
-    HeunIntegrator h(1, [](double, std::span<const double> y, std::span<double> d) { d[0] = 1.0 / (y[0] - 1.0) * 1e308 * 1e308; }, 0.1);
-    std::vector<double> x{0.0};
+    // A finite but huge rate: the state overflows to infinity in the first step.
+    HeunIntegrator h(1, [](double, std::span<const double>, std::span<double> d) { d[0] = 1e308; }, 0.1);
+    std::vector<double> x0{1e308};
+    std::vector<double> x = x0;
     EXPECT_THROW(h.integrate(0.0, 1.0, x), rotorsim::ode::IntegrationError);
-    EXPECT_EQ(x[0], 0.0);
+    EXPECT_EQ(x[0], x0[0]);
 }
