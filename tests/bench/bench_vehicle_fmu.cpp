@@ -43,9 +43,10 @@ int run(const BenchVehicle& v, bool tsv, bool digest) {
         const RunOptions o{2.0, kStep, true};
         const RunResult f = fmu_run(v, o), n = native_run(v, o);
         if (!f.ok) { std::printf("%s: %s\n", v.label, f.error.c_str()); return 1; }
-        std::printf("%s digest (2 s doublet, %s): FMU outputs %016llx, native states %016llx, FMU vs native end state %s\n",
+        std::printf("%s digest (2 s doublet, %s): FMU outputs %016llx, native states %016llx, FMU vs native end state %s; "
+                    "native: %zu of %zu steps reused the output evaluation\n",
                     v.label, settings.text.c_str(), static_cast<unsigned long long>(f.digest),
-                    static_cast<unsigned long long>(n.digest), agreement(f, n).c_str());
+                    static_cast<unsigned long long>(n.digest), agreement(f, n).c_str(), n.reuses, n.steps);
         return 0;
     }
     RunResult best_fmu, best_native;

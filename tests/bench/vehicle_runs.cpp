@@ -170,6 +170,8 @@ RunResult native_run(analysis::TrimmedRotorcraftModel& m, const RunOptions& o, c
     }
     const double wall = std::chrono::duration<double>(Clock::now() - t0).count() - observed;
     result.rigid_body = {m.u, m.v, m.w, m.p, m.q, m.r, m.north, m.east, m.down, m.roll, m.pitch, m.heading};
+    result.steps = static_cast<std::size_t>(n);
+    result.reuses = m.derivative_reuses();
     result.ok = true;
     result.realtime_factor = o.seconds / wall;
     result.digest = digest.h;

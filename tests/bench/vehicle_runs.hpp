@@ -50,6 +50,7 @@ struct RunResult {
     double realtime_factor = 0.0;  // simulated seconds per wall-clock second of the stepping loop
     std::uint64_t digest = 0;      // FNV-1a of every output (FMU) or state (native) after every step
     std::vector<double> rigid_body;  // u v w p q r north east down roll pitch heading at the end
+    std::size_t steps = 0, reuses = 0;  // native: communication steps, and how many reused the output evaluation
 };
 
 RunResult fmu_run(const BenchVehicle& v, const RunOptions& o);
