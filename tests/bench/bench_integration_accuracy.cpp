@@ -1,5 +1,5 @@
 // What cheaper integration costs in accuracy (issue 17): the Puma trimmed at 40 m/s, flown
-// natively with RK4 at 50, 100, 150 and 400 azimuth steps per revolution and with Heun's method
+// natively with RK4 at 50, 100, 150, 186 and 400 azimuth steps per revolution and with Heun's method
 // (2nd order, 2 evaluations per step) at 200, 300 and 400, against the default, RK4 at 200 steps.
 // Two flights from the same trimmed start (the trim does not depend on the integration):
 //  * doublets: longitudinal cyclic +1 deg for 0.5 s then -1 deg for 0.5 s from t = 1 s, the same
@@ -8,6 +8,8 @@
 //  * trim drift: 10 s with the trimmed controls held; the attitude and speed drift from the trim at
 //    the end, and its difference from the reference's.
 // Cost: derivative evaluations per simulated second (counted) and the native real-time factor.
+// Each 0.01 s communication step is cut into ceil(0.01 / h) equal steps, so the grid flown is finer
+// than azimuth_steps says (200 flies as 9 steps per 0.01 s, 209/rev for the Puma); the table shows it.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -42,6 +44,7 @@ struct Sample {
 struct Flight {
     std::vector<Sample> samples;
     double evaluations_per_second = 0.0, realtime_factor = 0.0;
+    std::string grid;  // the steps per communication step and the azimuth step they give
 };
 
 // Pilot-control offsets (rad) of the doublet flight.
@@ -74,9 +77,13 @@ Flight fly(const Case& c, double seconds, bool doublets) {
         auto heun = std::make_shared<ode::HeunIntegrator>(x.size(), rhs, m->fixed_step());
         integrate = [heun](double a, double b, std::span<double> s) { heun->integrate(a, b, s); };
     }
+    // The integrators cut each 0.01 s into ceil(0.01 / h) equal steps: the grid actually flown.
+    const long steps = static_cast<long>(std::ceil(kStep / m->fixed_step() - 1e-9));
+    const double per_rev = static_cast<double>(c.azimuth_steps) * static_cast<double>(steps) * m->fixed_step() / kStep;
+    Flight f;
+    f.grid = std::to_string(steps) + " per 0.01 s = " + std::to_string(static_cast<int>(std::lround(per_rev))) + "/rev";
     const std::size_t lon = m->control_index("longitudinal_cyclic"), lat = m->control_index("lateral_cyclic");
     const double lon0 = m->control(lon), lat0 = m->control(lat);
-    Flight f;
     const int n = static_cast<int>(std::lround(seconds / kStep));
     const auto t0 = std::chrono::steady_clock::now();
     for (int i = 0; i < n; ++i) {
@@ -125,28 +132,28 @@ Sample peak(const Flight& a) {
 
 int main() {
     const Case reference{"RK4", 200};
-    const Case cases[] = {{"RK4", 400}, {"RK4", 150}, {"RK4", 100}, {"RK4", 50}, {"Heun", 400}, {"Heun", 300}, {"Heun", 200}};
+    const Case cases[] = {{"RK4", 400}, {"RK4", 186}, {"RK4", 150}, {"RK4", 100}, {"RK4", 50}, {"Heun", 400}, {"Heun", 300}, {"Heun", 200}};
     const Flight ref_doublet = fly(reference, 6.0, true), ref_trim = fly(reference, 10.0, false);
     const Sample pk = peak(ref_doublet);
     const Sample& start = ref_trim.samples.front();
     const Sample& end = ref_trim.samples.back();
-    std::printf("Puma at 40 m/s, 0.01 s communication step; reference RK4 at 200 azimuth steps/rev "
+    std::printf("Puma at 40 m/s, 0.01 s communication step; reference RK4 at 200 azimuth steps/rev, flown as %s "
                 "(%.0f evaluations per simulated s, %.0fx real time natively).\n",
-                ref_doublet.evaluations_per_second, ref_doublet.realtime_factor);
+                ref_doublet.grid.c_str(), ref_doublet.evaluations_per_second, ref_doublet.realtime_factor);
     std::printf("Doublets (1 deg longitudinal then lateral cyclic): reference peak excursions p %.2f, q %.2f, r %.2f deg/s, "
                 "roll %.2f, pitch %.2f deg, u %.3f, w %.3f m/s, specific force z %.3f m/s^2.\n",
                 pk.p * kDeg, pk.q * kDeg, pk.r * kDeg, pk.roll * kDeg, pk.pitch * kDeg, pk.u, pk.w, pk.az);
     std::printf("Trim drift of the reference in 10 s (controls held): roll %+.4f, pitch %+.4f deg, u %+.4f, w %+.4f m/s.\n\n",
                 (end.roll - start.roll) * kDeg, (end.pitch - start.pitch) * kDeg, end.u - start.u, end.w - start.w);
-    std::printf("| integration | evals/s | x real time (native) | doublet: max |dp| |dq| |dr| (deg/s) | max |droll| |dpitch| (deg) "
+    std::printf("| integration (azimuth_steps) | steps flown | evals/s | x real time (native) | doublet: max |dp| |dq| |dr| (deg/s) | max |droll| |dpitch| (deg) "
                 "| max |du| |dw| (m/s) | max |d specific force z| (m/s^2) | 10 s trim drift minus reference's: roll, pitch (deg), u, w (m/s) |\n");
-    std::printf("|---|---|---|---|---|---|---|---|\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|\n");
     for (const Case& c : cases) {
         const Flight d = fly(c, 6.0, true), t = fly(c, 10.0, false);
         const Sample e = largest_difference(d, ref_doublet);
         const Sample& te = t.samples.back();
-        std::printf("| %s, %d steps/rev | %.0f | %.0f | %.2g %.2g %.2g | %.2g %.2g | %.2g %.2g | %.2g | %+.2g, %+.2g, %+.2g, %+.2g |\n",
-                    c.integrator, c.azimuth_steps, d.evaluations_per_second, d.realtime_factor, e.p * kDeg, e.q * kDeg,
+        std::printf("| %s, %d | %s | %.0f | %.0f | %.2g %.2g %.2g | %.2g %.2g | %.2g %.2g | %.2g | %+.2g, %+.2g, %+.2g, %+.2g |\n",
+                    c.integrator, c.azimuth_steps, d.grid.c_str(), d.evaluations_per_second, d.realtime_factor, e.p * kDeg, e.q * kDeg,
                     e.r * kDeg, e.roll * kDeg, e.pitch * kDeg, e.u, e.w, e.az, (te.roll - end.roll) * kDeg,
                     (te.pitch - end.pitch) * kDeg, te.u - end.u, te.w - end.w);
         std::fflush(stdout);
