@@ -5,6 +5,7 @@
 #include <numbers>
 #include <string>
 
+#include "math/cephes_sincos.hpp"
 #include "model/model.hpp"
 #include "rotor/blade_element_sums.hpp"
 #include "rotor/flap_sincos.hpp"
@@ -133,7 +134,8 @@ void MainRotor::loads(std::span<const double> x, const MainRotorControls& u, con
     const double inv_a = mach ? 1.0 / air.speed_of_sound : 0.0;
 
     const SegmentColumns segments = segments_.columns();
-    const double s1 = std::sin(x[psi1]), c1 = std::cos(x[psi1]);
+    double s1, c1;  // sin, cos of blade 1's azimuth
+    math::sincos_reduced(x[psi1], s1, c1);
     double fx = 0, fy = 0, fz = 0, mx = 0, my = 0, mz = 0, hub_l = 0, hub_m = 0;
     // Blade azimuths and flap angles first, so the flap trigonometry is one pass over the blades.
     for (int k = 0; k < nb; ++k) {
