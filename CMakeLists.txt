@@ -17,6 +17,8 @@ endif()
 option(ROTORSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ROTORSIM_BUILD_TESTS "Build the test suite" ON)
 option(ROTORSIM_BUILD_BENCH "Build the benchmarks" ON)
+# OFF only in the sanitizer stage of tests/run.sh (the reason is given there).
+option(ROTORSIM_BUILD_CLI "Build the rotorsim command-line tool (src/cli) and its tests" ON)
 
 add_compile_options(-Wall -Wextra)
 
@@ -77,6 +79,7 @@ set(ROTORSIM_SSV_XSD ${CMAKE_SOURCE_DIR}/master/schemas/ssp1/SystemStructurePara
 set(ROTORSIM_FMU_DIR ${CMAKE_BINARY_DIR}/fmus)
 file(MAKE_DIRECTORY ${ROTORSIM_FMU_DIR})
 
+include(cmake/precompiled_headers.cmake)
 include(packaging/rotorsim_fmu.cmake)
 include(packaging/rotorsim_ssp.cmake)
 

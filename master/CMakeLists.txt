@@ -67,6 +67,9 @@ message(STATUS "rotorsim-master sweep under MPI: ${ROTORSIM_HAVE_MPI}")
 # The schemas at run time: installed next to the binary, or (build tree, CI) the source tree.
 target_compile_definitions(rotorsim_master_core PRIVATE
   ROTORSIM_SOURCE_SCHEMA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/schemas")
+if(COMMAND rotorsim_precompile)  # not in the standalone fuzz build (tests/fuzz)
+  rotorsim_precompile(rotorsim_master_core master)
+endif()
 
 add_executable(rotorsim-master main.cpp)
 target_link_libraries(rotorsim-master PRIVATE rotorsim_master_core)

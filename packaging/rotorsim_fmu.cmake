@@ -20,6 +20,11 @@ set(ROTORSIM_PACKAGING_DIR ${CMAKE_CURRENT_LIST_DIR})
 add_executable(rotorsim_fmu_zip ${ROTORSIM_PACKAGING_DIR}/fmu_zip.cpp)
 target_link_libraries(rotorsim_fmu_zip PRIVATE PkgConfig::LIBZIP)
 
+# The checker's main (packaging/mdcheck.cpp) is the same for every FMU: compiled once, linked
+# into each <Name>_mdcheck with that FMU's binding.
+add_library(rotorsim_mdcheck_main OBJECT ${ROTORSIM_PACKAGING_DIR}/mdcheck.cpp)
+target_link_libraries(rotorsim_mdcheck_main PRIVATE rotorsim_fmu_export rotorsim_modeldesc)
+
 function(rotorsim_add_fmu)
   cmake_parse_arguments(FMU "GENERATED_XML" "NAME;XML;OUTPUT_DIR" "SOURCES;RESOURCES;DOCUMENTATION" ${ARGN})
   if(NOT FMU_NAME OR NOT FMU_SOURCES)
@@ -64,7 +69,7 @@ function(rotorsim_add_fmu)
   set_property(TARGET ${name} APPEND PROPERTY LINK_DEPENDS ${ROTORSIM_PACKAGING_DIR}/fmi2_exports.map)
 
   # Binding versus modelDescription.xml, and the XML against the standard's schema.
-  add_executable(${name}_mdcheck ${ROTORSIM_PACKAGING_DIR}/mdcheck.cpp $<TARGET_OBJECTS:${name}_binding>)
+  add_executable(${name}_mdcheck $<TARGET_OBJECTS:rotorsim_mdcheck_main> $<TARGET_OBJECTS:${name}_binding>)
   target_link_libraries(${name}_mdcheck PRIVATE rotorsim_fmu_export rotorsim_modeldesc)
   file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/fmu_staging)
   set(stamp ${CMAKE_BINARY_DIR}/fmu_staging/${name}.checked)

@@ -7,6 +7,7 @@ target_include_directories(rotorsim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rotorsim PUBLIC Eigen3::Eigen rotorsim_sundials rotorsim_toml)
 # Linked into FMUs: keep every symbol hidden so only fmi2* leave a .so.
 set_target_properties(rotorsim PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+rotorsim_precompile(rotorsim library)
 
 # The vehicle data files (src/vehicle/data/*.toml) are compiled into the library, so a model's
 # defaults (and an FMU's start values) do not depend on finding a file at run time; FMUs also
@@ -22,7 +23,10 @@ add_custom_command(OUTPUT ${ROTORSIM_BUILTIN_DATA_CPP}
 target_sources(rotorsim PRIVATE ${ROTORSIM_BUILTIN_DATA_CPP})
 
 # The rotorsim command-line tool (trim, linearise, modes, pilot-model, pilot-loop): src/cli, not part of the library.
-file(GLOB ROTORSIM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-add_executable(rotorsim_cli ${ROTORSIM_CLI_SOURCES})
-target_link_libraries(rotorsim_cli PRIVATE rotorsim CLI11::CLI11 fmt::fmt)
-set_target_properties(rotorsim_cli PROPERTIES OUTPUT_NAME rotorsim RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+if(ROTORSIM_BUILD_CLI)
+  file(GLOB ROTORSIM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+  add_executable(rotorsim_cli ${ROTORSIM_CLI_SOURCES})
+  target_link_libraries(rotorsim_cli PRIVATE rotorsim CLI11::CLI11 fmt::fmt)
+  set_target_properties(rotorsim_cli PROPERTIES OUTPUT_NAME rotorsim RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+  rotorsim_precompile(rotorsim_cli cli)
+endif()

@@ -2,11 +2,29 @@
 # master/, scenarios/ (co-simulation regression), validation/ (published data), regression/
 # (pre-refactor references of issue 10); bench/.
 set(ROTORSIM_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+# ROTORSIM_TEST_OPTIMIZATION (tests/run.sh: -O1 in the Release stage): the optimisation flag of
+# the test programs' own files only. What they test (librotorsim, the FMUs, the master, the CLI)
+# keeps the build type's flags; a test file's speed does not change what it checks (no
+# -ffast-math anywhere: the optimisation level changes no floating-point result), and -O3 of
+# GoogleTest's macros and the tests' Eigen expressions is a quarter of their compile time.
+# The benchmarks keep the build type's flags (they measure).
+set(ROTORSIM_TEST_OPTIMIZATION "" CACHE STRING "Optimisation flag of the test files, e.g. -O1 (empty: the build type's)")
+get_directory_property(rotorsim_options_before_tests COMPILE_OPTIONS)
+if(ROTORSIM_TEST_OPTIMIZATION)
+  add_compile_options(${ROTORSIM_TEST_OPTIMIZATION})
+endif()
+# The FMU loader of the C-ABI tests (fmu/fmu_loader.cpp), compiled once for fmu/, scenarios/ and
+# regression/.
+add_library(rotorsim_test_fmu_loader STATIC fmu/fmu_loader.cpp)
+target_include_directories(rotorsim_test_fmu_loader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fmu)
+target_link_libraries(rotorsim_test_fmu_loader PUBLIC rotorsim_modeldesc rotorsim_fmi2_headers
+  PRIVATE PkgConfig::LIBZIP ${CMAKE_DL_LIBS})
 foreach(sub unit fmu master scenarios validation regression)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()
 endforeach()
+set_directory_properties(PROPERTIES COMPILE_OPTIONS "${rotorsim_options_before_tests}")
 if(ROTORSIM_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()

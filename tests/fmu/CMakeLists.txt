@@ -11,10 +11,10 @@ get_property(product_fmus GLOBAL PROPERTY ROTORSIM_FMUS)
 set(test_fmus ${product_fmus} ${CMAKE_BINARY_DIR}/test_fmus/Oscillator.fmu)
 string(REPLACE ";" "\\;" test_fmus_escaped "${test_fmus}")
 
-add_executable(fmu_abi_tests fmu_loader.cpp fmu_conformance_test.cpp oscillator_test.cpp helicopter_fmu_test.cpp sensors_test.cpp
+add_executable(fmu_abi_tests fmu_conformance_test.cpp oscillator_test.cpp helicopter_fmu_test.cpp sensors_test.cpp
                hover_controller_fmu_test.cpp
                multi_instance_test.cpp)
-target_link_libraries(fmu_abi_tests PRIVATE rotorsim_modeldesc rotorsim_fmi2_headers PkgConfig::LIBZIP
+target_link_libraries(fmu_abi_tests PRIVATE rotorsim_test_fmu_loader rotorsim_modeldesc rotorsim_fmi2_headers PkgConfig::LIBZIP
                       GTest::gtest_main Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(fmu_abi_tests PRIVATE
   "ROTORSIM_TEST_FMUS=\"${test_fmus_escaped}\""
@@ -28,3 +28,4 @@ foreach(f ${product_fmus})
   add_dependencies(fmu_abi_tests ${n}_fmu)
 endforeach()
 gtest_discover_tests(fmu_abi_tests TEST_PREFIX "fmu." DISCOVERY_TIMEOUT 60)
+rotorsim_precompile(fmu_abi_tests gtest)

@@ -63,6 +63,15 @@ set(MASTER_TEST_DEFS
   MASTER_TEST_SRC_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   MASTER_SCHEMA_DIR="${CMAKE_SOURCE_DIR}/master/schemas")
 
+# The tests' helpers (run the master, build FMUs and SSPs, read results back), compiled once for
+# every executable below that uses them.
+add_library(master_test_support STATIC test_support.cpp)
+target_include_directories(master_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(master_test_support PUBLIC PkgConfig::LIBZIP)
+target_compile_definitions(master_test_support PRIVATE ${MASTER_TEST_DEFS})
+add_library(master_mat_read STATIC mat_read.cpp)
+target_link_libraries(master_mat_read PUBLIC PkgConfig::MATIO)
+
 # ---- unit tests of the core library -------------------------------------------------------
 add_executable(master_unit_tests
   unit/lexical_test.cpp
@@ -76,15 +85,14 @@ add_executable(master_unit_tests
   unit/events_file_test.cpp
   unit/input_table_test.cpp
   unit/results_test.cpp
-  mat_read.cpp
-  unit/stepping_numerics_test.cpp
-  test_support.cpp)
+  unit/stepping_numerics_test.cpp)
 # matio: the result tests read the MAT-files back.
-target_link_libraries(master_unit_tests PRIVATE rotorsim_master_core PkgConfig::LIBZIP PkgConfig::MATIO fmt::fmt
-  GTest::gtest_main)
+target_link_libraries(master_unit_tests PRIVATE master_test_support master_mat_read rotorsim_master_core
+  PkgConfig::LIBZIP PkgConfig::MATIO fmt::fmt GTest::gtest_main)
 target_compile_definitions(master_unit_tests PRIVATE ${MASTER_TEST_DEFS})
 add_dependencies(master_unit_tests master_test_fmus)
 gtest_discover_tests(master_unit_tests TEST_PREFIX "master.unit." DISCOVERY_TIMEOUT 60)
+rotorsim_precompile(master_unit_tests gtest)
 
 # ---- end-to-end: the built rotorsim-master binary ------------------------------------------
 add_executable(master_cli_tests
@@ -98,11 +106,9 @@ add_executable(master_cli_tests
   cli/sweep_test.cpp
   cli/test_inputs_test.cpp
   cli/results_test.cpp
-  mat_read.cpp
-  cli/stepping_test.cpp
-  test_support.cpp)
-target_link_libraries(master_cli_tests PRIVATE rotorsim_master_core PkgConfig::LIBZIP PkgConfig::MATIO fmt::fmt
-  GTest::gtest_main)
+  cli/stepping_test.cpp)
+target_link_libraries(master_cli_tests PRIVATE master_test_support master_mat_read rotorsim_master_core
+  PkgConfig::LIBZIP PkgConfig::MATIO fmt::fmt GTest::gtest_main)
 # The large-model test skips its memory bound under the sanitizers (their RSS says nothing).
 target_compile_definitions(master_cli_tests PRIVATE ${MASTER_TEST_DEFS} ROTORSIM_SANITIZED=$<BOOL:${ROTORSIM_SANITIZE}>)
 add_dependencies(master_cli_tests rotorsim-master master_test_fmus)
@@ -110,12 +116,13 @@ if(ROTORSIM_HAVE_MPI)
   target_compile_definitions(master_cli_tests PRIVATE MASTER_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
 gtest_discover_tests(master_cli_tests TEST_PREFIX "master.cli." DISCOVERY_TIMEOUT 60)
+rotorsim_precompile(master_cli_tests gtest)
 
 # ---- issue 14's check on a real FMU: a doublet event against the same input as a table ------
 # The Puma's physics is in Puma.fmu; the test links none of it, it only runs the master on the file.
 if(TARGET Puma_fmu)
-  add_executable(master_puma_tests cli/puma_doublet_test.cpp test_support.cpp)
-  target_link_libraries(master_puma_tests PRIVATE PkgConfig::LIBZIP GTest::gtest_main)
+  add_executable(master_puma_tests cli/puma_doublet_test.cpp)
+  target_link_libraries(master_puma_tests PRIVATE master_test_support GTest::gtest_main)
   target_compile_definitions(master_puma_tests PRIVATE ${MASTER_TEST_DEFS}
     MASTER_TEST_PUMA_FMU="${ROTORSIM_FMU_DIR}/Puma.fmu")
   add_dependencies(master_puma_tests rotorsim-master Puma_fmu)
@@ -123,7 +130,7 @@ if(TARGET Puma_fmu)
 endif()
 
 # ---- measuring tool: an FMU with a large modelDescription (not a test) ---------------------
-add_executable(master_make_large_fmu tools/make_large_fmu.cpp test_support.cpp)
-target_link_libraries(master_make_large_fmu PRIVATE PkgConfig::LIBZIP)
+add_executable(master_make_large_fmu tools/make_large_fmu.cpp)
+target_link_libraries(master_make_large_fmu PRIVATE master_test_support)
 target_compile_definitions(master_make_large_fmu PRIVATE ${MASTER_TEST_DEFS})
 add_dependencies(master_make_large_fmu master_test_fmus)

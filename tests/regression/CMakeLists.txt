@@ -4,9 +4,9 @@
 # regression_cases.cpp is the only file that knows the model's API (adapt it after the refactor);
 # regression_dump writes the references and is NOT run by ctest.
 add_library(rotorsim_regression_cases STATIC
-  regression_cases.cpp regression_series.cpp ${CMAKE_SOURCE_DIR}/tests/fmu/fmu_loader.cpp)
+  regression_cases.cpp regression_series.cpp)
 target_include_directories(rotorsim_regression_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests/fmu)
-target_link_libraries(rotorsim_regression_cases PUBLIC rotorsim rotorsim_modeldesc rotorsim_fmi2_headers
+target_link_libraries(rotorsim_regression_cases PUBLIC rotorsim_test_fmu_loader rotorsim rotorsim_modeldesc rotorsim_fmi2_headers
                       PkgConfig::LIBZIP ${CMAKE_DL_LIBS})
 target_compile_definitions(rotorsim_regression_cases PRIVATE ROTORSIM_FMU_DIR="${ROTORSIM_FMU_DIR}")
 # The cases load the built FMUs (as tests/fmu does).

@@ -28,9 +28,9 @@ endforeach()
 
 file(GLOB scenario_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 if(scenario_test_sources)
-  add_executable(scenario_tests ${scenario_test_sources} ${CMAKE_SOURCE_DIR}/tests/fmu/fmu_loader.cpp)
+  add_executable(scenario_tests ${scenario_test_sources})
   target_include_directories(scenario_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/fmu)
-  target_link_libraries(scenario_tests PRIVATE rotorsim_modeldesc rotorsim_fmi2_headers PkgConfig::LIBZIP
+  target_link_libraries(scenario_tests PRIVATE rotorsim_test_fmu_loader rotorsim_modeldesc rotorsim_fmi2_headers PkgConfig::LIBZIP
                         GTest::gtest_main ${CMAKE_DL_LIBS})
   target_compile_definitions(scenario_tests PRIVATE
     ROTORSIM_MASTER="$<TARGET_FILE:rotorsim-master>"
@@ -39,6 +39,7 @@ if(scenario_test_sources)
     ROTORSIM_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   add_dependencies(scenario_tests rotorsim-master ${fmu_targets})
   gtest_discover_tests(scenario_tests TEST_PREFIX "scenario." DISCOVERY_TIMEOUT 60)
+  rotorsim_precompile(scenario_tests gtest)
 endif()
 
 # Issue 6: the robustness sweep (thesis Table 7.7, configurations 0-11) through the master; the
