@@ -13,6 +13,7 @@
 #include "analysis/rotorcraft_linearise.hpp"
 #include "analysis/rotorcraft_trim.hpp"
 #include "analysis/uncertainty.hpp"
+#include "math/linear_algebra.hpp"
 #include "math/rotation.hpp"
 #include "vehicle/rotorcraft_model.hpp"
 
@@ -262,8 +263,10 @@ TEST(Uncertainty, small_perturbations_follow_first_order_eigenvalue_theory) {
     body.fa = pattern(0.3);
     body.ma = pattern(2.1);
     const LinearModel lin = body.linearise_it();
-    Eigen::EigenSolver<Eigen::MatrixXd> es(lin.A);
-    const Eigen::MatrixXcd r = es.eigenvectors(), l = r.inverse();
+    // The library's eigen_decomposition (Eigen's EigenSolver, compiled once in math/): the
+    // solver's template is seconds of compile time in every file that instantiates it.
+    const math::EigenDecomposition es = math::eigen_decomposition(lin.A);
+    const Eigen::MatrixXcd r = es.vectors, l = r.inverse();
     const auto part = partition_states(lin.state_names);
     const auto aero = aerodynamic_blocks(lin.A, part, body.trim);
     double residual[2] = {0, 0}, displacement[2] = {0, 0};
@@ -279,7 +282,7 @@ TEST(Uncertainty, small_perturbations_follow_first_order_eigenvalue_theory) {
                 for (int i : m.members) {
                     // The nominal eigenvalue i of the study, found in this solver's order.
                     Eigen::Index j = 0;
-                    (es.eigenvalues().array() - s.nominal(i)).abs().minCoeff(&j);
+                    (es.values.array() - s.nominal(i)).abs().minCoeff(&j);
                     const cd pred = s.nominal(i) + (l.row(j) * da.cast<cd>() * r.col(j))(0, 0);
                     residual[run] = std::max(residual[run], std::abs(s.cases[0].assigned(k, i) - pred));
                     displacement[run] = std::max(displacement[run], std::abs(s.cases[0].assigned(k, i) - s.nominal(i)));
