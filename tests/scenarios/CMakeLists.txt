@@ -38,7 +38,9 @@ if(scenario_test_sources)
     ROTORSIM_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/scenarios"
     ROTORSIM_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   add_dependencies(scenario_tests rotorsim-master ${fmu_targets})
-  gtest_discover_tests(scenario_tests TEST_PREFIX "scenario." DISCOVERY_TIMEOUT 60)
+  # COST: ctest starts the expensive tests first, so that none of them is left running alone at
+  # the end of a parallel run (a clean clone has no timings of earlier runs to go by).
+  gtest_discover_tests(scenario_tests TEST_PREFIX "scenario." DISCOVERY_TIMEOUT 60 PROPERTIES COST 5)
   rotorsim_precompile(scenario_tests gtest)
 endif()
 
@@ -54,7 +56,7 @@ if(NOT ROTORSIM_SANITIZE)
   add_test(NAME scenario.robustness_sweep.at_least_9_of_12_configurations_land
     COMMAND bash ${CMAKE_SOURCE_DIR}/scenarios/robustness_sweep.sh $<TARGET_FILE:rotorsim-master>
             ${ROTORSIM_SCENARIO_OUT}/ship_landing.ssp ${CMAKE_CURRENT_BINARY_DIR}/robustness_sweep)
-  set_tests_properties(scenario.robustness_sweep.at_least_9_of_12_configurations_land PROPERTIES
+  set_tests_properties(scenario.robustness_sweep.at_least_9_of_12_configurations_land PROPERTIES COST 30
     ENVIRONMENT "ROTORSIM=$<TARGET_FILE:rotorsim_cli>;EXPECT_VERDICTS=${CMAKE_SOURCE_DIR}/scenarios/reference/robustness_verdicts.csv")
 endif()
 
@@ -68,4 +70,5 @@ if(NOT ROTORSIM_SANITIZE)
     COMMAND bash -c "bash \"$0\" \"$1\" \"$2\" \"$3\" 1 6 && awk -F, 'NR == 2 && $4 != 1 { bad = 1 } END { exit bad || NR != 8 }' \"$3/sea_states.csv\""
             ${CMAKE_SOURCE_DIR}/scenarios/sea_state_study.sh $<TARGET_FILE:rotorsim-master>
             ${ROTORSIM_SCENARIO_OUT}/ship_landing.ssp ${CMAKE_CURRENT_BINARY_DIR}/sea_state_study)
+  set_tests_properties(scenario.sea_state_study.writes_a_row_per_sea_state_and_lands_in_calm_sea PROPERTIES COST 20)
 endif()
