@@ -29,23 +29,9 @@ if(ROTORSIM_FUZZ)
   add_subdirectory(tests/fuzz)
   return()
 endif()
-set(ROTORSIM_SANITIZE_WITH_FUZZ OFF)
 if(ROTORSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
-  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    # clang links its sanitizer runtime statically and into executables only; an FMU (a .so
-    # linked with -Wl,--no-undefined) needs the shared runtime, and so then does every program
-    # (found through the run path: it is not on the loader's path).
-    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libclang_rt.asan-x86_64.so
-      OUTPUT_VARIABLE ROTORSIM_ASAN_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
-    get_filename_component(ROTORSIM_ASAN_RUNTIME_DIR ${ROTORSIM_ASAN_RUNTIME} DIRECTORY)
-    add_link_options(-shared-libasan -Wl,-rpath,${ROTORSIM_ASAN_RUNTIME_DIR})
-    # With clang the same build also makes the libFuzzer targets (tests/fuzz) from its own
-    # libraries: the parsers are compiled once for the sanitizer tests and the fuzz stage.
-    option(ROTORSIM_SANITIZE_FUZZ_TARGETS "With clang, also build the fuzz targets in the sanitizer build" ON)
-    set(ROTORSIM_SANITIZE_WITH_FUZZ ${ROTORSIM_SANITIZE_FUZZ_TARGETS})
-  endif()
 endif()
 # Any sanitizer build: ROTORSIM_SANITIZE, or sanitizer flags given directly (the local
 # ThreadSanitizer build of README.md). FMUs then link the shared C++ runtime, and tests that
@@ -101,14 +87,6 @@ add_subdirectory(src)
 add_subdirectory(fmu)
 add_subdirectory(master)
 add_subdirectory(scenarios)
-if(ROTORSIM_SANITIZE_WITH_FUZZ)
-  # Coverage instrumentation for libFuzzer on the libraries the fuzz targets link (what the
-  # standalone fuzz build instruments); the tests run them too, and the counters cost them little.
-  foreach(t rotorsim rotorsim_modeldesc rotorsim_master_core)
-    target_compile_options(${t} PRIVATE -fsanitize=fuzzer-no-link)
-  endforeach()
-  add_subdirectory(tests/fuzz)
-endif()
 
 if(ROTORSIM_BUILD_TESTS)
   enable_testing()

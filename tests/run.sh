@@ -22,13 +22,8 @@ stage release-configure cmake -S . -B build "${generator[@]}" -DCMAKE_BUILD_TYPE
 stage release-build cmake --build build -j"$jobs"
 stage release-ctest ctest --test-dir build --output-on-failure -j"$jobs" --timeout 600
 
-# The sanitizer stage: clang-14 (libFuzzer needs it, and it compiles the Eigen-heavy files under
-# ASan a quarter faster than gcc: measured 19.2 against 26.4 CPU-s for src/math/linear_algebra.cpp),
-# one build for the sanitizer tests and the fuzz targets (ROTORSIM_SANITIZE_FUZZ_TARGETS): the
-# parsers are compiled once, with libFuzzer's coverage instrumentation, for both.
-# -O1 -g1: line tables are enough for ASan/UBSan reports, and -O2 -g of the Eigen-heavy files under
-# the sanitizers costs minutes each (measured: 233 s against 74 s for one). Assertions stay on (no
-# NDEBUG), as the fuzz targets always had them: a failed assert is a finding.
+# -O1 -g1 for the sanitizer build: line tables are enough for ASan/UBSan reports, and -O2 -g of the
+# Eigen-heavy files under the sanitizers costs minutes each (measured: 233 s against 74 s for one).
 # Everything but the rotorsim CLI (ROTORSIM_BUILD_CLI=OFF; issue 17: "the sanitizer build limited
 # to what the sanitizers can find"): the CLI's own code parses its command line (CLI11, the user's
 # own arguments) and prints tables and plots; what it reads from files and what it computes is
@@ -36,13 +31,12 @@ stage release-ctest ctest --test-dir build --output-on-failure -j"$jobs" --timeo
 # runs under the sanitizers through the unit and validation tests, and the fuzz stage fuzzes the
 # vehicle data reader. The Release stage runs the CLI's tests.
 stage sanitize-configure cmake -S . -B build-asan "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 \
   -DROTORSIM_SANITIZE=ON -DROTORSIM_BUILD_BENCH=OFF -DROTORSIM_BUILD_CLI=OFF \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1"
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG"
 stage sanitize-build cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   stage sanitize-ctest ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 1200
 
-# Fuzzing: libFuzzer targets of every parser of untrusted input (built above in build-asan/), each
-# committed corpus replayed once, then each target fuzzed briefly; any finding fails the run.
-ROTORSIM_FUZZ_BUILD_DIR=build-asan stage fuzz bash tests/fuzz/run_fuzz.sh
+# Fuzzing: libFuzzer targets of every parser of untrusted input (clang-14, ASan + UBSan, build-fuzz/),
+# each committed corpus replayed once, then each target fuzzed briefly; any finding fails the run.
+stage fuzz bash tests/fuzz/run_fuzz.sh

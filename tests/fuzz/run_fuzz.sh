@@ -12,16 +12,11 @@ seconds=${ROTORSIM_FUZZ_SECONDS:-12}
 jobs=$(nproc)
 stage_start=$(date +%s)
 src=tests/fuzz
-# ROTORSIM_FUZZ_BUILD_DIR: a clang sanitizer build that has the targets already (tests/run.sh's
-# build-asan, ROTORSIM_SANITIZE_FUZZ_TARGETS); otherwise the standalone build-fuzz/.
-build=${ROTORSIM_FUZZ_BUILD_DIR:-build-fuzz}
-bin=$build/tests/fuzz
-findings=$build/findings
+bin=build-fuzz/tests/fuzz
+findings=build-fuzz/findings
 
-if [ -z "${ROTORSIM_FUZZ_BUILD_DIR:-}" ]; then
-  cmake -S . -B build-fuzz -G Ninja -DROTORSIM_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 >/dev/null
-fi
-cmake --build "$build" --target fuzz_all -j"$jobs"
+cmake -S . -B build-fuzz -G Ninja -DROTORSIM_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 >/dev/null
+cmake --build build-fuzz --target fuzz_all -j"$jobs"
 build_end=$(date +%s)
 
 targets=(model_description model_description_xsd ssd ssv zip csv vehicle_data events input_table)
@@ -87,57 +82,6 @@ for i in "${!names[@]}"; do
     cp "$log" "$findings/"
     failed+=("$name")
   fi
-done
-end=$(date +%s)
-
-targets=(model_description model_description_xsd ssd ssv zip csv vehicle_data events input_table)
-dict_of() {
-  case $1 in
-    model_description*) echo "-dict=$src/model_description.dict" ;;
-    ssd | ssv) echo "-dict=$src/ssp.dict" ;;
-    vehicle_data) echo "-dict=$src/vehicle_data.dict" ;;
-    events) echo "-dict=$src/events.dict" ;;
-  esac
-}
-# The targets that read a path write each input to a scratch file under $TMPDIR: tmpfs when there
-# is one (measured: fuzz_zip is I/O-bound on disk, 25 s of CPU in 600 s).
-if [ -d /dev/shm ] && [ -w /dev/shm ]; then export TMPDIR=/dev/shm; fi
-scratch=$(mktemp -d)
-trap 'rm -rf "$scratch"' EXIT
-rm -rf "$findings"
-mkdir -p "$findings"
-export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-total=$((2 * ${#targets[@]}))
-n=0
-failed=()
-run() {  # run <name> <log> <command...>
-  local name=$1 log=$2
-  shift 2
-  n=$((n + 1))
-  local t0=$SECONDS
-  if "$@" >"$log" 2>&1; then
-    printf '%2d/%d Test: %-40s Passed  %4d s  %s\n' "$n" "$total" "$name" $((SECONDS - t0)) \
-      "$(grep -Eo 'cov: [0-9]+ ft: [0-9]+' "$log" | tail -1)"
-  else
-    printf '%2d/%d Test: %-40s ***Failed  %4d s\n' "$n" "$total" "$name" $((SECONDS - t0))
-    grep -E '^(==[0-9]+==ERROR|SUMMARY|.*runtime error|.*Test unit written|.*deadly signal|.*ALARM|.*uncaught)' "$log" |
-      head -20 || true
-    cp "$log" "$findings/"
-    failed+=("$name")
-  fi
-}
-for t in "${targets[@]}"; do
-  # Replay: each committed input once, as its own run (crash-free, leak-free, no UBSan report).
-  run "fuzz_${t} replay ($(ls "$src/corpus/$t" | wc -l) inputs)" "$scratch/replay_$t.log" \
-    "$bin/fuzz_$t" -timeout=10 "$src"/corpus/"$t"/*
-done
-for t in "${targets[@]}"; do
-  mkdir -p "$scratch/corpus_$t"
-  cp "$src"/corpus/"$t"/* "$scratch/corpus_$t/"
-  # shellcheck disable=SC2046
-  run "fuzz_${t} ${seconds} s" "$scratch/fuzz_$t.log" \
-    "$bin/fuzz_$t" $(dict_of "$t") -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-    -artifact_prefix="$findings/$t-" "$scratch/corpus_$t"
 done
 end=$(date +%s)
 echo "fuzz stage: build $((build_end - stage_start)) s, replay + fuzzing $((end - build_end)) s, total $((end - stage_start)) s"
