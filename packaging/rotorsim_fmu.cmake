@@ -1,4 +1,5 @@
 # rotorsim_add_fmu(NAME <Name> SOURCES <binding sources...>
+#                  [OBJECTS <object files shared between FMUs, e.g. $<TARGET_OBJECTS:lib>...>]
 #                  [RESOURCES <files...>] [DOCUMENTATION <files...>]
 #                  [XML <modelDescription.xml>] [OUTPUT_DIR <dir>] [GENERATED_XML])
 #
@@ -26,7 +27,7 @@ add_library(rotorsim_mdcheck_main OBJECT ${ROTORSIM_PACKAGING_DIR}/mdcheck.cpp)
 target_link_libraries(rotorsim_mdcheck_main PRIVATE rotorsim_fmu_export rotorsim_modeldesc)
 
 function(rotorsim_add_fmu)
-  cmake_parse_arguments(FMU "GENERATED_XML" "NAME;XML;OUTPUT_DIR" "SOURCES;RESOURCES;DOCUMENTATION" ${ARGN})
+  cmake_parse_arguments(FMU "GENERATED_XML" "NAME;XML;OUTPUT_DIR" "SOURCES;OBJECTS;RESOURCES;DOCUMENTATION" ${ARGN})
   if(NOT FMU_NAME OR NOT FMU_SOURCES)
     message(FATAL_ERROR "rotorsim_add_fmu: NAME and SOURCES are required")
   endif()
@@ -51,7 +52,7 @@ function(rotorsim_add_fmu)
 
   # The shared library an importer dlopens: only fmi2* symbols exported (visibility + version
   # script), libstdc++/libgcc and SUNDIALS linked statically, nothing left undefined.
-  add_library(${name} MODULE $<TARGET_OBJECTS:${name}_binding> $<TARGET_OBJECTS:rotorsim_fmi2_entry>)
+  add_library(${name} MODULE $<TARGET_OBJECTS:${name}_binding> ${FMU_OBJECTS} $<TARGET_OBJECTS:rotorsim_fmi2_entry>)
   target_link_libraries(${name} PRIVATE rotorsim_fmu_export)
   set_target_properties(${name} PROPERTIES
     PREFIX "" OUTPUT_NAME ${name} SUFFIX ".so"
@@ -69,7 +70,7 @@ function(rotorsim_add_fmu)
   set_property(TARGET ${name} APPEND PROPERTY LINK_DEPENDS ${ROTORSIM_PACKAGING_DIR}/fmi2_exports.map)
 
   # Binding versus modelDescription.xml, and the XML against the standard's schema.
-  add_executable(${name}_mdcheck $<TARGET_OBJECTS:rotorsim_mdcheck_main> $<TARGET_OBJECTS:${name}_binding>)
+  add_executable(${name}_mdcheck $<TARGET_OBJECTS:rotorsim_mdcheck_main> $<TARGET_OBJECTS:${name}_binding> ${FMU_OBJECTS})
   target_link_libraries(${name}_mdcheck PRIVATE rotorsim_fmu_export rotorsim_modeldesc)
   file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/fmu_staging)
   set(stamp ${CMAKE_BINARY_DIR}/fmu_staging/${name}.checked)
@@ -82,7 +83,7 @@ function(rotorsim_add_fmu)
     VERBATIM)
 
   if(FMU_GENERATED_XML)
-    add_executable(${name}_mdgen EXCLUDE_FROM_ALL ${ROTORSIM_PACKAGING_DIR}/mdgen.cpp $<TARGET_OBJECTS:${name}_binding>)
+    add_executable(${name}_mdgen EXCLUDE_FROM_ALL ${ROTORSIM_PACKAGING_DIR}/mdgen.cpp $<TARGET_OBJECTS:${name}_binding> ${FMU_OBJECTS})
     target_link_libraries(${name}_mdgen PRIVATE rotorsim_fmu_export)
     set_target_properties(${name}_mdgen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   endif()
