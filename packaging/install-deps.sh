@@ -4,6 +4,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config          # toolchain
+  ninja-build                               # the build tool tests/run.sh uses (faster than make here)
   libeigen3-dev                             # linear algebra
   libsundials-dev                           # CVODE (static archives are linked into the FMUs)
   libsuitesparse-dev                        # KLU sparse solver
