@@ -6,8 +6,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash packaging/install-deps.sh
 jobs=$(nproc)
-# Ninja: no recursive make, and one scheduler over every target (measured in issue 17).
-generator=(-G Ninja)
+# Ninja: no recursive make, and one scheduler over every target (measured in issue 17). A build
+# directory that exists already keeps the generator it was made with (CMake refuses to switch).
+generator_for() { [ -f "$1/CMakeCache.txt" ] || echo "-GNinja"; }
 stage() {  # stage <name> <command...>: run it, then print its wall-clock and CPU (user+sys) time
   local name=$1
   shift
@@ -18,7 +19,7 @@ stage() {  # stage <name> <command...>: run it, then print its wall-clock and CP
 # Release: the product's flags for everything that ships and that the tests test (librotorsim,
 # the FMUs, rotorsim-master, the CLI); the test programs' own files at -O1 (tests/CMakeLists.txt,
 # ROTORSIM_TEST_OPTIMIZATION: what they check does not depend on it, their compile time does).
-stage release-configure cmake -S . -B build "${generator[@]}" -DCMAKE_BUILD_TYPE=Release -DROTORSIM_TEST_OPTIMIZATION=-O1
+stage release-configure cmake -S . -B build $(generator_for build) -DCMAKE_BUILD_TYPE=Release -DROTORSIM_TEST_OPTIMIZATION=-O1
 stage release-build cmake --build build -j"$jobs"
 stage release-ctest ctest --test-dir build --output-on-failure -j"$jobs" --timeout 600
 
@@ -30,7 +31,7 @@ stage release-ctest ctest --test-dir build --output-on-failure -j"$jobs" --timeo
 # librotorsim's (the vehicle data reader, trim, linearise, modes, uncertainty), which this stage
 # runs under the sanitizers through the unit and validation tests, and the fuzz stage fuzzes the
 # vehicle data reader. The Release stage runs the CLI's tests.
-stage sanitize-configure cmake -S . -B build-asan "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+stage sanitize-configure cmake -S . -B build-asan $(generator_for build-asan) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DROTORSIM_SANITIZE=ON -DROTORSIM_BUILD_BENCH=OFF -DROTORSIM_BUILD_CLI=OFF \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG"
 stage sanitize-build cmake --build build-asan -j"$jobs"

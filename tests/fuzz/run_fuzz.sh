@@ -15,7 +15,10 @@ src=tests/fuzz
 bin=build-fuzz/tests/fuzz
 findings=build-fuzz/findings
 
-cmake -S . -B build-fuzz -G Ninja -DROTORSIM_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 >/dev/null
+# Ninja, unless build-fuzz exists already with another generator (CMake refuses to switch).
+generator=()
+[ -f build-fuzz/CMakeCache.txt ] || generator=(-G Ninja)
+cmake -S . -B build-fuzz "${generator[@]}" -DROTORSIM_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 >/dev/null
 cmake --build build-fuzz --target fuzz_all -j"$jobs"
 build_end=$(date +%s)
 
