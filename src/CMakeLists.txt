@@ -11,7 +11,9 @@ target_link_libraries(rotorsim PUBLIC Eigen3::Eigen rotorsim_sundials rotorsim_t
 # rotor/blade_element_sums.hpp). `#pragma GCC optimize` does not apply -fno-math-errno, hence the
 # file property.
 set(ROTORSIM_VECTOR_LOOP_FLAGS -fno-math-errno -fno-trapping-math -ffp-contract=fast)
-set_source_files_properties(rotor/blade_element_sums.cpp PROPERTIES COMPILE_OPTIONS "${ROTORSIM_VECTOR_LOOP_FLAGS}")
+# No precompiled header there: GCC refuses one made without these flags (-Winvalid-pch).
+set_source_files_properties(rotor/blade_element_sums.cpp PROPERTIES COMPILE_OPTIONS "${ROTORSIM_VECTOR_LOOP_FLAGS}"
+                            SKIP_PRECOMPILE_HEADERS ON)
 # Linked into FMUs: keep every symbol hidden so only fmi2* leave a .so.
 set_target_properties(rotorsim PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 rotorsim_precompile(rotorsim library)

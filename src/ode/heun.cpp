@@ -1,8 +1,8 @@
 #include "ode/heun.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <string>
+
+#include "ode/fixed_steps.hpp"
 
 namespace rotorsim::ode {
 
@@ -14,7 +14,7 @@ HeunIntegrator::HeunIntegrator(std::size_t size, RightHandSide rhs, double max_s
 void HeunIntegrator::integrate(double t0, double t1, std::span<double> x) {
     if (x.size() != y_.size()) throw IntegrationError("state vector has the wrong size");
     if (!(t1 > t0)) throw IntegrationError("integration interval is empty or reversed");
-    const auto steps = static_cast<long>(std::max(1.0, std::ceil((t1 - t0) / max_step_ - 1e-9)));
+    const long steps = fixed_step_count(t0, t1, max_step_);
     const double h = (t1 - t0) / static_cast<double>(steps);
     const std::size_t n = y_.size();
     std::copy(x.begin(), x.end(), y_.begin());
@@ -25,9 +25,7 @@ void HeunIntegrator::integrate(double t0, double t1, std::span<double> x) {
         rhs_(t + h, tmp_, k2_);
         for (std::size_t i = 0; i < n; ++i) {
             y_[i] += 0.5 * h * (k1_[i] + k2_[i]);
-            if (!std::isfinite(y_[i]))
-                throw IntegrationError("state " + std::to_string(i) + " became non-finite at t = " +
-                                       std::to_string(t + h) + " s");
+            require_finite_state(y_[i], i, t + h);
         }
     }
     std::copy(y_.begin(), y_.end(), x.begin());

@@ -1,6 +1,8 @@
 #include "ode/rk4.hpp"
 
-#include <string>
+#include <algorithm>
+
+#include "ode/fixed_steps.hpp"
 
 namespace rotorsim::ode {
 
@@ -12,8 +14,7 @@ Rk4Integrator::Rk4Integrator(std::size_t size, RightHandSide rhs, double max_ste
 void Rk4Integrator::integrate(double t0, double t1, std::span<double> x) {
     if (x.size() != y_.size()) throw IntegrationError("state vector has the wrong size");
     if (!(t1 > t0)) throw IntegrationError("integration interval is empty or reversed");
-    // The 1e-9 slack keeps h = 0.01 with max_step = 0.01/4 at 4 steps despite rounding.
-    const auto steps = static_cast<long>(std::max(1.0, std::ceil((t1 - t0) / max_step_ - 1e-9)));
+    const long steps = fixed_step_count(t0, t1, max_step_);
     const double h = (t1 - t0) / static_cast<double>(steps);
     const std::size_t n = y_.size();
     std::copy(x.begin(), x.end(), y_.begin());
@@ -28,9 +29,7 @@ void Rk4Integrator::integrate(double t0, double t1, std::span<double> x) {
         rhs_(t + h, tmp_, k4_);
         for (std::size_t i = 0; i < n; ++i) {
             y_[i] += h / 6.0 * (k1_[i] + 2.0 * k2_[i] + 2.0 * k3_[i] + k4_[i]);
-            if (!std::isfinite(y_[i]))
-                throw IntegrationError("state " + std::to_string(i) + " became non-finite at t = " +
-                                       std::to_string(t + h) + " s");
+            require_finite_state(y_[i], i, t + h);
         }
     }
     std::copy(y_.begin(), y_.end(), x.begin());

@@ -33,16 +33,15 @@ namespace {
 constexpr std::size_t kChunk = 32;  // segments per pass (stack buffers), a multiple of the vector width
 static_assert(kChunk % SegmentTable::kVectorWidth == 0);
 
-// One element through the general section model (any angle, any velocity): the reference
-// arithmetic that the common-element pass reproduces bit for bit.
+// One element through the general section model (any angle, any velocity); the common-element
+// pass computes the same element with the small-angle branch (round-off apart, see the header).
 void general_element(const SegmentColumns& s, std::size_t j, const BladeElementKinematics& b, const SectionPolar& polar,
                      double half_rho, double inv_a, double& fn, double& ft) {
     const double vi = b.vi0 + s.r[j] * b.vi1;
     const double ut = b.at + s.rb[j] * b.bt - vi * b.kt;
     const double up = b.ap + s.rb[j] * b.bp + vi * b.kp;
-    // Zero, infinite or NaN velocity: std::atan2's own conventions.
-    const double phi = math::accurate_atan2_is_regular(up, ut) ? math::accurate_atan2_regular(up, ut) : std::atan2(up, ut);
-    const double alpha = b.theta + s.twist[j] - phi;
+    // accurate_atan2 keeps std::atan2's conventions for zero, infinite or NaN velocity.
+    const double alpha = b.theta + s.twist[j] - math::accurate_atan2(up, ut);
     const double uu = std::sqrt(ut * ut + up * up);
     const SectionCoefficients co = section_coefficients(polar, alpha, uu * inv_a);
     const double qu = half_rho * s.c_dr[j] * uu;

@@ -11,7 +11,8 @@ MassFlow mass_flow(const InflowParameters& p, double lambda0, const Eigen::Vecto
     const double mu_ar2 = mu.x() * mu.x() + mu.y() * mu.y();
     const double mu_ar = std::sqrt(mu_ar2);
     f.mu_ir = lambda0 - mu.z();
-    f.nu0 = std::fmax(std::sqrt(mu_ar2 + f.mu_ir * f.mu_ir), p.min_mass_flow);
+    const double hyp = std::sqrt(mu_ar2 + f.mu_ir * f.mu_ir);  // |(mu_ar, mu_ir)|, the total flow
+    f.nu0 = std::fmax(hyp, p.min_mass_flow);
     f.nu1 = (mu_ar2 + f.mu_ir * (f.mu_ir + lambda0)) / f.nu0;
     const double chi = math::accurate_atan2(mu_ar, f.mu_ir);
     f.wake_skew_clipped = chi > p.max_wake_skew;
@@ -19,7 +20,6 @@ MassFlow mass_flow(const InflowParameters& p, double lambda0, const Eigen::Vecto
     // Without tan and atan2 per evaluation (issue 17), by exact identities: below the clip
     // (chi <= chi_max < 90 deg, so mu_ir >= 0) tan(chi/2) = mu_ar/(sqrt(mu_ar^2 + mu_ir^2) + mu_ir);
     // the sideslip rotation is (mu_x, mu_y)/mu_ar.
-    const double hyp = std::sqrt(mu_ar2 + f.mu_ir * f.mu_ir);
     f.tan_half_skew = f.wake_skew_clipped ? std::tan(0.5 * p.max_wake_skew) : (hyp > 0.0 ? mu_ar / (hyp + f.mu_ir) : 0.0);
     if (mu_ar > 0.0) {
         f.cos_sideslip = mu.x() / mu_ar;

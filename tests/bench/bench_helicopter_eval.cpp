@@ -2,7 +2,8 @@
 // Puma in hover-like conditions (collective 0.26 rad, tail collective 0.15 rad, no ground contact),
 // and of the main rotor alone (MainRotor::loads + state_derivatives on the same state). Reports
 // microseconds per evaluation and the implied real-time factor on one core for RK4 (4 evaluations
-// per step) at the model's azimuth_steps (default 200) steps per rotor revolution.
+// per step) at the model's azimuth_steps (default 200) steps per rotor revolution, as the FMU cuts
+// its 0.01 s communication steps.
 // The "Time" column is microseconds per evaluation; x_realtime is the real-time factor (Google
 // Benchmark prints it as a rate, "/s"). Usage: bench_helicopter_eval [--benchmark_repetitions=N ...]
 #include <benchmark/benchmark.h>
@@ -11,6 +12,7 @@
 #include <numbers>
 #include <vector>
 
+#include "ode/fixed_steps.hpp"
 #include "vehicle/components/blade_element_rotor.hpp"
 #include "vehicle/rotorcraft_model.hpp"
 
@@ -27,8 +29,14 @@ RotorcraftModel make_puma() {
     return m;
 }
 
-// Derivative evaluations per simulated second: RK4 (4 per step) at 2 pi / (Omega N) per step.
-double evaluations_per_second(const RotorcraftModel& m) { return 4.0 / m.fixed_step(); }
+// Derivative evaluations per simulated second as Puma.fmu takes them at 0.01 s communication
+// steps: RK4 cuts each into fixed_step_count equal steps of at most 2 pi / (Omega N), 4 evaluations
+// each (the output evaluation serves the next step's first stage; tests/bench/vehicle_runs.cpp).
+double evaluations_per_second(const RotorcraftModel& m) {
+    constexpr double communication_step = 0.01;
+    return 4.0 * static_cast<double>(rotorsim::ode::fixed_step_count(0.0, communication_step, m.fixed_step())) /
+           communication_step;
+}
 
 void BM_PumaDerivatives(benchmark::State& st) {
     const RotorcraftModel m = make_puma();
@@ -76,10 +84,10 @@ int main(int argc, char** argv) {
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
     {
         RotorcraftModel m = make_puma();
-        std::printf("Puma: %d segments, %d azimuth steps/rev, RK4 -> %.0f derivative evaluations per "
-                    "simulated second; 200x real time needs <= %.3f us per evaluation\n",
+        std::printf("Puma: %d segments, %d azimuth steps/rev, RK4 at 0.01 s communication steps -> %.0f "
+                    "derivative evaluations per simulated second; 300x real time needs <= %.3f us per evaluation\n",
                     m.parameter("main_rotor.segments").integer, m.azimuth_steps, evaluations_per_second(m),
-                    1e6 / (200.0 * evaluations_per_second(m)));
+                    1e6 / (300.0 * evaluations_per_second(m)));
     }
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();

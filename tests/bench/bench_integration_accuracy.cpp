@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "ode/fixed_steps.hpp"
 #include "ode/heun.hpp"
 #include "ode/rk4.hpp"
 #include "vehicle_runs.hpp"
@@ -78,7 +79,7 @@ Flight fly(const Case& c, double seconds, bool doublets) {
         integrate = [heun](double a, double b, std::span<double> s) { heun->integrate(a, b, s); };
     }
     // The integrators cut each 0.01 s into ceil(0.01 / h) equal steps: the grid actually flown.
-    const long steps = static_cast<long>(std::ceil(kStep / m->fixed_step() - 1e-9));
+    const long steps = ode::fixed_step_count(0.0, kStep, m->fixed_step());
     const double per_rev = static_cast<double>(c.azimuth_steps) * static_cast<double>(steps) * m->fixed_step() / kStep;
     Flight f;
     f.grid = std::to_string(steps) + " per 0.01 s = " + std::to_string(static_cast<int>(std::lround(per_rev))) + "/rev";

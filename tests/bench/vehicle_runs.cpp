@@ -8,6 +8,7 @@
 
 #include "fmt/format.h"
 #include "fmu_loader.hpp"
+#include "ode/fixed_steps.hpp"
 #include "ode/rk4.hpp"
 
 namespace rotorsim::bench {
@@ -62,8 +63,7 @@ std::unique_ptr<analysis::TrimmedRotorcraftModel> make_native(const BenchVehicle
 IntegrationSettings integration_settings(const vehicle::RotorcraftModel& m, double communication_step) {
     IntegrationSettings s;
     s.step = m.fixed_step();
-    // As ode::Rk4Integrator cuts an interval.
-    s.steps_per_communication = static_cast<long>(std::max(1.0, std::ceil(communication_step / s.step - 1e-9)));
+    s.steps_per_communication = ode::fixed_step_count(0.0, communication_step, s.step);
     // Four per RK4 step; the output evaluation at each communication point serves the next step's
     // first stage while the inputs are held (RotorcraftModel::derivatives), one more if they changed.
     s.evaluations_per_second = 4.0 * static_cast<double>(s.steps_per_communication) / communication_step;
