@@ -29,9 +29,26 @@ if(ROTORSIM_FUZZ)
   add_subdirectory(tests/fuzz)
   return()
 endif()
+set(ROTORSIM_SANITIZE_WITH_FUZZ OFF)
 if(ROTORSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    # With clang (tests/run.sh's sanitizer stage) the same build also makes the libFuzzer
+    # targets (tests/fuzz) from its own libraries: the parsers are compiled once for the
+    # sanitizer tests and the fuzz stage (issue 17: CI time).
+    option(ROTORSIM_SANITIZE_FUZZ_TARGETS "With clang, also build the fuzz targets in the sanitizer build" ON)
+    set(ROTORSIM_SANITIZE_WITH_FUZZ ${ROTORSIM_SANITIZE_FUZZ_TARGETS})
+  endif()
+endif()
+# Shared objects (the FMUs, the master's test FMUs) are linked with nothing left undefined: an
+# importer must be able to dlopen them anywhere. Except with clang's sanitizers: clang links the
+# sanitizer runtime into executables only (statically, its interface exported to what they load),
+# so an instrumented shared object leaves the __asan_*/__ubsan_* references for the program that
+# loads it; the Release build keeps checking the rule for what ships.
+set(ROTORSIM_NO_UNDEFINED -Wl,--no-undefined)
+if(ROTORSIM_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  set(ROTORSIM_NO_UNDEFINED)
 endif()
 # Any sanitizer build: ROTORSIM_SANITIZE, or sanitizer flags given directly (the local
 # ThreadSanitizer build of README.md). FMUs then link the shared C++ runtime, and tests that
@@ -87,6 +104,28 @@ add_subdirectory(src)
 add_subdirectory(fmu)
 add_subdirectory(master)
 add_subdirectory(scenarios)
+if(ROTORSIM_SANITIZE_WITH_FUZZ)
+  # libFuzzer's coverage instrumentation on what the fuzz targets parse, as the standalone fuzz
+  # build has it: the master's libraries, and librotorsim's vehicle data reader with the assembly
+  # and the components that validate what it read (tests/fuzz/CMakeLists.txt, rotorsim_fuzz_vehicle).
+  # Not on the numerics (rotor, airframe, math, ODE, analysis): the fuzz targets only construct
+  # models there, and the comparison callbacks in their inner loops would slow every sanitizer test.
+  foreach(t rotorsim_modeldesc rotorsim_master_core)
+    target_compile_options(${t} PRIVATE -fsanitize=fuzzer-no-link)
+  endforeach()
+  file(GLOB ROTORSIM_COMPONENT_SOURCES ${CMAKE_SOURCE_DIR}/src/vehicle/components/*.cpp)
+  set(ROTORSIM_READER_SOURCES
+    ${CMAKE_SOURCE_DIR}/src/vehicle/data_table.cpp
+    ${CMAKE_SOURCE_DIR}/src/vehicle/toml_shield.cpp
+    ${CMAKE_SOURCE_DIR}/src/vehicle/rotorcraft_configuration.cpp
+    ${CMAKE_SOURCE_DIR}/src/vehicle/component_kinds.cpp
+    ${CMAKE_SOURCE_DIR}/src/vehicle/rotorcraft_model.cpp
+    ${ROTORSIM_COMPONENT_SOURCES})
+  # Without librotorsim's precompiled header: clang refuses one built without the instrumentation.
+  set_source_files_properties(${ROTORSIM_READER_SOURCES} DIRECTORY ${CMAKE_SOURCE_DIR}/src
+    PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link SKIP_PRECOMPILE_HEADERS ON)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(ROTORSIM_BUILD_TESTS)
   enable_testing()

@@ -17,7 +17,7 @@ packages=(
   binutils                                  # nm / readelf checks of the FMU binaries
   gnuplot-nox                               # rotorsim CLI sweep plots (SVG)
   openmpi-bin libopenmpi-dev                # rotorsim-master sweep under mpirun
-  clang-14 libclang-rt-14-dev               # libFuzzer + ASan/UBSan runtimes for tests/fuzz (tests/run.sh stage)
+  clang-14 libclang-rt-14-dev lld-14        # the sanitizer + fuzz stage of tests/run.sh: clang, libFuzzer, ASan/UBSan runtimes, lld
 )
 missing=()
 for p in "${packages[@]}"; do

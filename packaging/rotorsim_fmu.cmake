@@ -65,7 +65,7 @@ function(rotorsim_add_fmu)
     target_link_options(${name} PRIVATE -static-libstdc++ -static-libgcc)
   endif()
   target_link_options(${name} PRIVATE
-    -Wl,--exclude-libs,ALL -Wl,-Bsymbolic -Wl,--no-undefined
+    -Wl,--exclude-libs,ALL -Wl,-Bsymbolic ${ROTORSIM_NO_UNDEFINED}
     -Wl,--version-script=${ROTORSIM_PACKAGING_DIR}/fmi2_exports.map)
   set_property(TARGET ${name} APPEND PROPERTY LINK_DEPENDS ${ROTORSIM_PACKAGING_DIR}/fmi2_exports.map)
 

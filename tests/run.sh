@@ -23,21 +23,32 @@ stage release-configure cmake -S . -B build $(generator_for build) -DCMAKE_BUILD
 stage release-build cmake --build build -j"$jobs"
 stage release-ctest ctest --test-dir build --output-on-failure -j"$jobs" --timeout 600
 
-# -O1 -g1 for the sanitizer build: line tables are enough for ASan/UBSan reports, and -O2 -g of the
-# Eigen-heavy files under the sanitizers costs minutes each (measured: 233 s against 74 s for one).
+# The sanitizer stage is built by clang-14 (issue 17: CI time), one build for the sanitizer tests
+# and the libFuzzer targets (ROTORSIM_SANITIZE_FUZZ_TARGETS, top-level CMakeLists.txt): the parsers
+# are compiled once, with libFuzzer's coverage instrumentation, for both; and clang compiles the
+# Eigen-heavy files under ASan a third faster than gcc (measured: src/math/linear_algebra.cpp 21.2
+# against 31.0 s, src/pilot/sycos.cpp 12.7 against 16.2 s). lld links (lld-14).
+# -O1 -g1: line tables are enough for ASan/UBSan reports, and -O2 -g of the Eigen-heavy files under
+# the sanitizers costs minutes each (measured: 233 s against 74 s for one). NDEBUG as in Release:
+# the product code has no assert(), and with Eigen's own index assertions on (and the coverage
+# counters in the physics) this stage's tests took 2.2x as long (measured in issue 17); an index
+# out of range is ASan's finding here.
 # Everything but the rotorsim CLI (ROTORSIM_BUILD_CLI=OFF; issue 17: "the sanitizer build limited
 # to what the sanitizers can find"): the CLI's own code parses its command line (CLI11, the user's
 # own arguments) and prints tables and plots; what it reads from files and what it computes is
 # librotorsim's (the vehicle data reader, trim, linearise, modes, uncertainty), which this stage
 # runs under the sanitizers through the unit and validation tests, and the fuzz stage fuzzes the
 # vehicle data reader. The Release stage runs the CLI's tests.
+lld=-fuse-ld=lld
 stage sanitize-configure cmake -S . -B build-asan $(generator_for build-asan) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 \
+  -DCMAKE_EXE_LINKER_FLAGS=$lld -DCMAKE_SHARED_LINKER_FLAGS=$lld -DCMAKE_MODULE_LINKER_FLAGS=$lld \
   -DROTORSIM_SANITIZE=ON -DROTORSIM_BUILD_BENCH=OFF -DROTORSIM_BUILD_CLI=OFF \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG"
 stage sanitize-build cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   stage sanitize-ctest ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 1200
 
-# Fuzzing: libFuzzer targets of every parser of untrusted input (clang-14, ASan + UBSan, build-fuzz/),
-# each committed corpus replayed once, then each target fuzzed briefly; any finding fails the run.
-stage fuzz bash tests/fuzz/run_fuzz.sh
+# Fuzzing: libFuzzer targets of every parser of untrusted input (built above in build-asan/), each
+# committed corpus replayed once, then each target fuzzed briefly; any finding fails the run.
+ROTORSIM_FUZZ_BUILD_DIR=build-asan stage fuzz bash tests/fuzz/run_fuzz.sh

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "math/accurate_atan2.hpp"
+#include "math/cephes_sincos.hpp"
 #include "model/model.hpp"
 
 namespace rotorsim::airframe {
@@ -54,8 +55,12 @@ SurfaceCoefficients LiftingSurface::coefficients(double alpha) const {
         c.cd += w * (p_.cd0 + k_induced_ * cl * cl);
     }
     if (w < 1.0) {
-        c.cl += (1.0 - w) * p_.large_angle_lift * std::sin(2.0 * a);
-        c.cd += (1.0 - w) * std::max(p_.large_angle_drag_d - p_.large_angle_drag_e * std::cos(2.0 * a), p_.cd0);
+        // The Cephes kernels (math/cephes_sincos.hpp, 2.2e-16 relative) rather than the library's
+        // sincos: a surface in the rotor downwash sits here every evaluation (issue 17).
+        double s2a, c2a;
+        math::sincos_reduced(2.0 * a, s2a, c2a);
+        c.cl += (1.0 - w) * p_.large_angle_lift * s2a;
+        c.cd += (1.0 - w) * std::max(p_.large_angle_drag_d - p_.large_angle_drag_e * c2a, p_.cd0);
     }
     return c;
 }

@@ -9,6 +9,7 @@
 // atan2 (no correctly-rounded slow path, no errno, inlinable). Zeros, infinities and NaN fall
 // back to std::atan2, so every IEEE special case behaves exactly like std::atan2.
 #include <cmath>
+#include <numbers>
 #include <limits>
 
 namespace rotorsim::math {
@@ -55,7 +56,12 @@ inline bool accurate_atan2_is_regular(double y, double x) {
 }
 
 inline double accurate_atan2(double y, double x) {
-    if (!accurate_atan2_is_regular(y, x)) return std::atan2(y, x);
+    if (!accurate_atan2_is_regular(y, x)) {
+        // Both zero (still air at a lifting surface or the fuselage, every evaluation of a hover
+        // in calm air): std::atan2's values, +-0 or +-pi by the signs, without the library call.
+        if (x == 0.0 && y == 0.0) return std::copysign(std::signbit(x) ? std::numbers::pi : 0.0, y);
+        return std::atan2(y, x);
+    }
     return accurate_atan2_regular(y, x);
 }
 

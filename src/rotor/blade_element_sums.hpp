@@ -10,8 +10,9 @@
 //
 // Why it is written this way (issue 17): the common element (small angle of attack, air from
 // ahead within 45 deg, finite velocity) goes through one straight-line pass over the segments with
-// no branches and no calls, which the compiler vectorises: 4 doubles per instruction with AVX2 and
-// fused multiply-adds on x86-64-v3 CPUs (chosen when the library loads), SSE2 otherwise. Elements
+// no branches and no calls, which the compiler vectorises: 8 doubles per instruction on x86-64-v4
+// CPUs (AVX-512), 4 with AVX2 on x86-64-v3 ones, both with fused multiply-adds (the version is
+// chosen when the library loads), SSE2 otherwise. Elements
 // outside that case (|alpha| past the start of the large-angle blend, reversed or steep flow,
 // zero/infinite/NaN velocity) are flagged and recomputed one by one with the general section
 // model. The sums are taken in segment order.

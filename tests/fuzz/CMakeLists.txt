@@ -1,12 +1,16 @@
-# libFuzzer targets for every parser of untrusted input (README.md, "Fuzzing"). Reached only with
-# -DROTORSIM_FUZZ=ON (top-level CMakeLists.txt returns right after this directory), so nothing
-# else of the project is configured or built: no FMUs, no tests, no Eigen-heavy physics.
-#   cmake -S . -B build-fuzz -DROTORSIM_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14
-#   cmake --build build-fuzz --target fuzz_all
+# libFuzzer targets for every parser of untrusted input (README.md, "Fuzzing"). Two ways in:
+#  - standalone, -DROTORSIM_FUZZ=ON (top-level CMakeLists.txt returns right after this directory),
+#    so nothing else of the project is configured or built: no FMUs, no tests, no Eigen-heavy
+#    physics (the fuzz campaigns):
+#      cmake -S . -B build-fuzz -DROTORSIM_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14
+#      cmake --build build-fuzz --target fuzz_all
+#  - inside the clang sanitizer build of tests/run.sh (ROTORSIM_SANITIZE with clang): the targets
+#    link that build's own libraries, so CI compiles the parsers once for both (issue 17).
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "ROTORSIM_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
 endif()
 
+if(ROTORSIM_FUZZ)
 # Everything below (and the master libraries added from here) is instrumented for coverage and
 # checked by ASan + UBSan; only the fuzz executables link libFuzzer itself. -O1 -g1 as in the
 # sanitizer build of tests/run.sh; assertions stay on (no NDEBUG), an assert is a finding too.
@@ -14,7 +18,6 @@ set(ROTORSIM_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitiz
     -fno-omit-frame-pointer -O1 -g1 -Wno-unknown-pragmas)
 add_compile_options(${ROTORSIM_FUZZ_FLAGS})
 add_link_options(-fsanitize=address,undefined)
-
 find_package(LibXml2 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
@@ -75,6 +78,16 @@ add_custom_command(OUTPUT ${ROTORSIM_BUILTIN_DATA_CPP}
 target_sources(rotorsim_fuzz_vehicle PRIVATE ${ROTORSIM_BUILTIN_DATA_CPP})
 target_include_directories(rotorsim_fuzz_vehicle PUBLIC ${ROTORSIM_SRC})
 target_link_libraries(rotorsim_fuzz_vehicle PUBLIC Eigen3::Eigen rotorsim_toml)
+set(ROTORSIM_FUZZ_VEHICLE_LIB rotorsim_fuzz_vehicle)
+else()
+  # The sanitizer build's librotorsim (the vehicle reader and the model it builds are in it; the
+  # rest of the library is simply not linked in) and master libraries; the top-level
+  # CMakeLists.txt instruments the same parts for coverage as rotorsim_fuzz_vehicle and the
+  # master libraries are here. That build keeps NDEBUG (tests/run.sh): the product code has no
+  # assert(), and Eigen's index checks are ASan's there.
+  set(ROTORSIM_FUZZ_VEHICLE_LIB rotorsim)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 set(ROTORSIM_FUZZ_TARGETS)
 function(rotorsim_fuzz_target name source)
@@ -94,5 +107,5 @@ rotorsim_fuzz_target(fuzz_zip fuzz_zip.cpp rotorsim_master_core)
 rotorsim_fuzz_target(fuzz_csv fuzz_csv.cpp rotorsim_master_core)
 rotorsim_fuzz_target(fuzz_events fuzz_events.cpp rotorsim_master_core)
 rotorsim_fuzz_target(fuzz_input_table fuzz_input_table.cpp rotorsim_master_core)
-rotorsim_fuzz_target(fuzz_vehicle_data fuzz_vehicle_data.cpp rotorsim_fuzz_vehicle)
+rotorsim_fuzz_target(fuzz_vehicle_data fuzz_vehicle_data.cpp ${ROTORSIM_FUZZ_VEHICLE_LIB})
 add_custom_target(fuzz_all DEPENDS ${ROTORSIM_FUZZ_TARGETS})

@@ -12,14 +12,19 @@ seconds=${ROTORSIM_FUZZ_SECONDS:-12}
 jobs=$(nproc)
 stage_start=$(date +%s)
 src=tests/fuzz
-bin=build-fuzz/tests/fuzz
-findings=build-fuzz/findings
+# ROTORSIM_FUZZ_BUILD_DIR: a clang sanitizer build that has the targets already (tests/run.sh's
+# build-asan, ROTORSIM_SANITIZE_FUZZ_TARGETS); otherwise the standalone build-fuzz/.
+build=${ROTORSIM_FUZZ_BUILD_DIR:-build-fuzz}
+bin=$build/tests/fuzz
+findings=$build/findings
 
-# Ninja, unless build-fuzz exists already with another generator (CMake refuses to switch).
-generator=()
-[ -f build-fuzz/CMakeCache.txt ] || generator=(-G Ninja)
-cmake -S . -B build-fuzz "${generator[@]}" -DROTORSIM_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 >/dev/null
-cmake --build build-fuzz --target fuzz_all -j"$jobs"
+if [ -z "${ROTORSIM_FUZZ_BUILD_DIR:-}" ]; then
+  # Ninja, unless build-fuzz exists already with another generator (CMake refuses to switch).
+  generator=()
+  [ -f build-fuzz/CMakeCache.txt ] || generator=(-G Ninja)
+  cmake -S . -B build-fuzz "${generator[@]}" -DROTORSIM_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 >/dev/null
+fi
+cmake --build "$build" --target fuzz_all -j"$jobs"
 build_end=$(date +%s)
 
 targets=(model_description model_description_xsd ssd ssv zip csv vehicle_data events input_table)

@@ -11,7 +11,7 @@ function(master_test_fmu name kind guid)
   # Only the 34 fmi2 functions leave the library (the header marks them default-visible).
   set_target_properties(${name} PROPERTIES PREFIX "" SUFFIX ".so" C_VISIBILITY_PRESET hidden
     LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fmu_binaries)
-  target_link_options(${name} PRIVATE -Wl,--no-undefined)
+  target_link_options(${name} PRIVATE ${ROTORSIM_NO_UNDEFINED})
   set(stage ${CMAKE_CURRENT_BINARY_DIR}/fmu_staging/${name})
   set(fmu ${MASTER_TEST_FMU_DIR}/${name}.fmu)
   add_custom_command(OUTPUT ${fmu}

@@ -116,7 +116,7 @@ std::string master_line(const std::string& err) {
         last = err.substr(start == std::string::npos ? 0 : start + 1);
     }
     EXPECT_EQ(count, 1u) << err;
-#ifndef __SANITIZE_ADDRESS__
+#if !ROTORSIM_SANITIZED  // (not __SANITIZE_ADDRESS__: gcc defines it, clang does not)
     EXPECT_EQ(others, 1u) << err;
 #endif
     return last;

@@ -202,11 +202,20 @@ TEST(Sweep, CrashHangAndFailureAreRecordedWhileTheOthersComplete) {
     EXPECT_EQ(t.at(0, "label"), "nominal");
     EXPECT_EQ(t.at(0, "status"), "ok");
     EXPECT_EQ(t.at(0, "t_end"), "1");
-#if ROTORSIM_SANITIZED
-    // The sanitizers catch the null dereference themselves and end the process with exit code 1.
+#if ROTORSIM_SANITIZED && !defined(__clang__)
+    // gcc's sanitizers report the null store themselves and end the process with
+    // exit code 1 (halt_on_error=1 in tests/run.sh): a failed run.
+    const bool crashed = false;
     EXPECT_EQ(t.at(1, "status"), "failed");
     EXPECT_NE(t.at(1, "reason"), "");
+#elif ROTORSIM_SANITIZED
+    // clang's (the sanitizer stage of tests/run.sh) leaves the store to ASan's SEGV handler, which
+    // reports and aborts (abort_on_error=1): a crashed run.
+    const bool crashed = true;
+    EXPECT_EQ(t.at(1, "status"), "crashed");
+    EXPECT_NE(t.at(1, "reason").find("signal 6"), std::string::npos) << t.at(1, "reason");
 #else
+    const bool crashed = true;
     EXPECT_EQ(t.at(1, "status"), "crashed");
     EXPECT_NE(t.at(1, "reason").find("signal 11"), std::string::npos) << t.at(1, "reason");
 #endif
@@ -218,8 +227,8 @@ TEST(Sweep, CrashHangAndFailureAreRecordedWhileTheOthersComplete) {
     EXPECT_EQ(t.at(1, "t_end"), "0.30000000000000004");
     EXPECT_EQ(t.at(3, "t_end"), "0.30000000000000004");
     EXPECT_EQ(t.at(4, "status"), "ok");
-    EXPECT_NE(r.err.find(ROTORSIM_SANITIZED ? "5 of 5 runs made: 2 ok, 2 failed, 1 timeout"
-                                            : "5 of 5 runs made: 2 ok, 1 failed, 1 crashed, 1 timeout"),
+    EXPECT_NE(r.err.find(crashed ? "5 of 5 runs made: 2 ok, 1 failed, 1 crashed, 1 timeout"
+                                 : "5 of 5 runs made: 2 ok, 2 failed, 1 timeout"),
               std::string::npos)
         << r.err;
     // Every run's temporary folder is gone, the hung one's too.
