@@ -13,6 +13,18 @@ get_directory_property(rotorsim_options_before_tests COMPILE_OPTIONS)
 if(ROTORSIM_TEST_OPTIMIZATION)
   add_compile_options(${ROTORSIM_TEST_OPTIMIZATION})
 endif()
+# Unity builds of the test programs (issue 17: CI time): each program's files are compiled together
+# as one translation unit (batches of 16), so GoogleTest's and Eigen's headers (even precompiled) and
+# their instantiations are processed once per program instead of once per file (measured from
+# clean: the Release stage's test files 190 -> 106 CPU-s, the sanitizer stage's 215 -> 138). Nothing changes in
+# what the tests check; a test file must not clash with its batch-mates (no two files of one
+# program with the same name at namespace scope, anonymous namespaces included).
+# ROTORSIM_TEST_UNITY_BUILD=OFF compiles them one by one (to find such a clash's file, say).
+option(ROTORSIM_TEST_UNITY_BUILD "Compile each test program's files in batches (CMake unity build)" ON)
+set(CMAKE_UNITY_BUILD ${ROTORSIM_TEST_UNITY_BUILD})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 16)  # every program here in one batch (the largest has 12 files)
+# Headers shared by the test files of several folders (test_angles.hpp).
+include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 # The FMU loader of the C-ABI tests (fmu/fmu_loader.cpp), compiled once for fmu/, scenarios/ and
 # regression/.
 add_library(rotorsim_test_fmu_loader STATIC fmu/fmu_loader.cpp)
@@ -25,6 +37,7 @@ foreach(sub unit fmu master scenarios validation regression)
   endif()
 endforeach()
 set_directory_properties(PROPERTIES COMPILE_OPTIONS "${rotorsim_options_before_tests}")
+set(CMAKE_UNITY_BUILD OFF)  # the benchmarks: one file each
 if(ROTORSIM_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()

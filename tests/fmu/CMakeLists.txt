@@ -28,4 +28,8 @@ foreach(f ${product_fmus})
   add_dependencies(fmu_abi_tests ${n}_fmu)
 endforeach()
 gtest_discover_tests(fmu_abi_tests TEST_PREFIX "fmu." DISCOVERY_TIMEOUT 60)
-rotorsim_precompile(fmu_abi_tests gtest)
+# A unity build compiles this program as one translation unit (tests/CMakeLists.txt): a
+# precompiled header would be parsed once to save parsing once.
+if(NOT ROTORSIM_TEST_UNITY_BUILD)
+  rotorsim_precompile(fmu_abi_tests gtest)
+endif()

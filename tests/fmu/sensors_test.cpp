@@ -14,7 +14,7 @@ using namespace rotorsim::test;
 namespace {
 
 // Path of one of the product FMUs from the list the build passes in.
-std::string product_fmu(const std::string& name) {
+std::string product_fmu_or_empty(const std::string& name) {
     std::stringstream ss(ROTORSIM_TEST_FMUS);
     std::string item;
     while (std::getline(ss, item, ';'))
@@ -25,7 +25,7 @@ std::string product_fmu(const std::string& name) {
 }  // namespace
 
 TEST(ActuatorsFmu, step_response_is_the_first_order_lag_of_the_hil_paper) {
-    const std::string path = product_fmu("Actuators.fmu");
+    const std::string path = product_fmu_or_empty("Actuators.fmu");
     ASSERT_FALSE(path.empty());
     LoadedFmu fmu(path);
     const auto& api = fmu.api();
@@ -58,7 +58,7 @@ TEST(ActuatorsFmu, step_response_is_the_first_order_lag_of_the_hil_paper) {
 }
 
 TEST(ActuatorsFmu, refuses_a_negative_delay_at_initialization_and_logs_why) {
-    LoadedFmu fmu(product_fmu("Actuators.fmu"));
+    LoadedFmu fmu(product_fmu_or_empty("Actuators.fmu"));
     fmi2Component c = fmu.instantiate();
     const fmi2ValueReference delay = fmu.vr("ch4_delay");
     const double bad = -0.01;
@@ -69,7 +69,7 @@ TEST(ActuatorsFmu, refuses_a_negative_delay_at_initialization_and_logs_why) {
 }
 
 TEST(GpsFmu, delivers_fixes_every_fifth_of_a_second_75_ms_late_and_repeats_with_the_seed) {
-    LoadedFmu fmu(product_fmu("Gps.fmu"));
+    LoadedFmu fmu(product_fmu_or_empty("Gps.fmu"));
     const auto& api = fmu.api();
     const fmi2ValueReference in_pn = fmu.vr("true_position_n"), in_vn = fmu.vr("true_velocity_n");
     const fmi2ValueReference out[2] = {fmu.vr("position_n"), fmu.vr("fix_time")};
@@ -108,7 +108,7 @@ TEST(GpsFmu, delivers_fixes_every_fifth_of_a_second_75_ms_late_and_repeats_with_
 }
 
 TEST(GpsFmu, refuses_a_step_that_would_misplace_a_delivery_and_says_why) {
-    LoadedFmu fmu(product_fmu("Gps.fmu"));
+    LoadedFmu fmu(product_fmu_or_empty("Gps.fmu"));
     fmi2Component c = fmu.instantiate();
     ASSERT_EQ(initialize(fmu.api(), c, Experiment{0, 1, 0.1}), fmi2OK);
     EXPECT_EQ(fmu.api().DoStep(c, 0.0, 0.1, fmi2True), fmi2Error);  // delivery due at 0.075
@@ -117,7 +117,7 @@ TEST(GpsFmu, refuses_a_step_that_would_misplace_a_delivery_and_says_why) {
 }
 
 TEST(NavigationFmu, wired_to_gps_fmu_it_beats_the_raw_gps_and_counts_every_fix) {
-    LoadedFmu gps(product_fmu("Gps.fmu")), nav(product_fmu("Navigation.fmu"));
+    LoadedFmu gps(product_fmu_or_empty("Gps.fmu")), nav(product_fmu_or_empty("Navigation.fmu"));
     fmi2Component g = gps.instantiate("gps"), n = nav.instantiate("nav");
     ASSERT_EQ(initialize(gps.api(), g, Experiment{0, 60, 0.025}), fmi2OK) << gps.log_text();
     ASSERT_EQ(initialize(nav.api(), n, Experiment{0, 60, 0.025}), fmi2OK) << nav.log_text();
@@ -174,7 +174,7 @@ TEST(NavigationFmu, wired_to_gps_fmu_it_beats_the_raw_gps_and_counts_every_fix) 
 }
 
 TEST(ImuFmu, stationary_unit_reads_minus_g_and_its_noise_matches_the_density) {
-    LoadedFmu fmu(product_fmu("Imu.fmu"));
+    LoadedFmu fmu(product_fmu_or_empty("Imu.fmu"));
     const auto& api = fmu.api();
     fmi2Component c = fmu.instantiate();
     ASSERT_EQ(initialize(api, c, Experiment{0, 100, 0.005}), fmi2OK) << fmu.log_text();

@@ -92,7 +92,11 @@ target_link_libraries(master_unit_tests PRIVATE master_test_support master_mat_r
 target_compile_definitions(master_unit_tests PRIVATE ${MASTER_TEST_DEFS})
 add_dependencies(master_unit_tests master_test_fmus)
 gtest_discover_tests(master_unit_tests TEST_PREFIX "master.unit." DISCOVERY_TIMEOUT 60)
-rotorsim_precompile(master_unit_tests gtest)
+# A unity build compiles this program as one translation unit (tests/CMakeLists.txt): a
+# precompiled header would be parsed once to save parsing once.
+if(NOT ROTORSIM_TEST_UNITY_BUILD)
+  rotorsim_precompile(master_unit_tests gtest)
+endif()
 
 # ---- end-to-end: the built rotorsim-master binary ------------------------------------------
 add_executable(master_cli_tests
@@ -116,7 +120,11 @@ if(ROTORSIM_HAVE_MPI)
   target_compile_definitions(master_cli_tests PRIVATE MASTER_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
 gtest_discover_tests(master_cli_tests TEST_PREFIX "master.cli." DISCOVERY_TIMEOUT 60)
-rotorsim_precompile(master_cli_tests gtest)
+# A unity build compiles this program as one translation unit (tests/CMakeLists.txt): a
+# precompiled header would be parsed once to save parsing once.
+if(NOT ROTORSIM_TEST_UNITY_BUILD)
+  rotorsim_precompile(master_cli_tests gtest)
+endif()
 
 # ---- issue 14's check on a real FMU: a doublet event against the same input as a table ------
 # The Puma's physics is in Puma.fmu; the test links none of it, it only runs the master on the file.

@@ -60,4 +60,9 @@ std::string large_model_description(std::size_t extra);
 // The CSV as rows of fields (simple: no quoted commas in numeric tests).
 std::vector<std::vector<std::string>> csv_rows(const std::string& text);
 
+// a followed by b (command-line arguments).
+std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b);
+// Lines in a text (its newlines).
+std::size_t count_lines(const std::string& text);
+
 }  // namespace master_test

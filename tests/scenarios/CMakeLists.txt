@@ -41,7 +41,11 @@ if(scenario_test_sources)
   # COST: ctest starts the expensive tests first, so that none of them is left running alone at
   # the end of a parallel run (a clean clone has no timings of earlier runs to go by).
   gtest_discover_tests(scenario_tests TEST_PREFIX "scenario." DISCOVERY_TIMEOUT 60 PROPERTIES COST 5)
-  rotorsim_precompile(scenario_tests gtest)
+  # A unity build compiles this program as one translation unit (tests/CMakeLists.txt): a
+  # precompiled header would be parsed once to save parsing once.
+  if(NOT ROTORSIM_TEST_UNITY_BUILD)
+    rotorsim_precompile(scenario_tests gtest)
+  endif()
 endif()
 
 # Issue 6: the robustness sweep (thesis Table 7.7, configurations 0-11) through the master; the

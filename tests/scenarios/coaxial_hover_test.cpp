@@ -21,7 +21,7 @@ using namespace rotorsim::test;
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-const std::string kSsp = std::string(ROTORSIM_FMU_DIR) + "/../scenarios/coaxial_hover.ssp";
+const std::string kCoaxialSsp = std::string(ROTORSIM_FMU_DIR) + "/../scenarios/coaxial_hover.ssp";
 const char* const kControls[4] = {"collective", "longitudinal_cyclic", "lateral_cyclic", "pedal"};
 
 struct Excursion {
@@ -57,7 +57,7 @@ std::string record_options() {
 }
 
 // Runs the scenario (or another target) and returns the result file; fails the test on a non-zero exit.
-std::string run_master(const std::string& tag, const std::string& target, const std::string& options) {
+std::string run_coaxial(const std::string& tag, const std::string& target, const std::string& options) {
     const std::string out = std::string(ROTORSIM_WORK_DIR) + "/coaxial_hover_" + tag + ".csv";
     const std::string cmd = std::string(ROTORSIM_MASTER) + " run " + target + " --no-progress " + options +
                             " --output " + out;
@@ -65,7 +65,7 @@ std::string run_master(const std::string& tag, const std::string& target, const 
     return out;
 }
 
-std::string events_file(const std::string& tag, const std::string& text) {
+std::string coaxial_events_file(const std::string& tag, const std::string& text) {
     const std::string path = std::string(ROTORSIM_WORK_DIR) + "/coaxial_hover_" + tag + ".events";
     std::ofstream(path) << text;
     return path;
@@ -84,7 +84,7 @@ void print(const char* what, const Excursion& x) {
 // starts exactly on that trim, so this run checks that the connection adds nothing of its own
 // (signs, trims, heading-axes rotation at the 30 deg heading, start latch).
 TEST(CoaxialHover, holds_the_trimmed_hover_for_30_s_within_1_m_starting_on_the_vehicle_trim) {
-    const ResultCsv r(run_master("nominal", kSsp, record_options()));
+    const ResultCsv r(run_coaxial("nominal", kCoaxialSsp, record_options()));
     ASSERT_NEAR(r.column("time").back(), 30.0, 1e-9);
     const Excursion x = excursion(r);
     print("trimmed hover", x);
@@ -101,8 +101,8 @@ TEST(CoaxialHover, holds_the_trimmed_hover_for_30_s_within_1_m_starting_on_the_v
 // from the start at 30 s (the integrator's slow root, 0.13 1/s). Without the controller the same
 // step throws the trimmed coaxial away: 51 m from the start at 10 s, 19 deg off its heading.
 TEST(CoaxialHover, recovers_from_a_5_m_s_wind_step_that_throws_the_uncontrolled_vehicle_away) {
-    const std::string wind = events_file("wind", "at 2 step heli.wind_north 5\n");
-    const Excursion x = excursion(ResultCsv(run_master("wind", kSsp, record_options() + " --events " + wind)));
+    const std::string wind = coaxial_events_file("wind", "at 2 step heli.wind_north 5\n");
+    const Excursion x = excursion(ResultCsv(run_coaxial("wind", kCoaxialSsp, record_options() + " --events " + wind)));
     print("wind_north +5 m/s at 2 s", x);
     EXPECT_TRUE(x.finite);
     EXPECT_LT(x.horizontal, 1.0);
@@ -112,9 +112,9 @@ TEST(CoaxialHover, recovers_from_a_5_m_s_wind_step_that_throws_the_uncontrolled_
     EXPECT_LT(x.end_horizontal, 0.1 * x.horizontal) << "not recovering";
 
     // The same vehicle and step, no controller: the trim held.
-    const std::string open_wind = events_file("open_wind", "at 2 step wind_north 5\n");
+    const std::string open_wind = coaxial_events_file("open_wind", "at 2 step wind_north 5\n");
     const std::string fmu = std::string(ROTORSIM_FMU_DIR) + "/Coaxial.fmu";
-    const Excursion open = excursion(ResultCsv(run_master(
+    const Excursion open = excursion(ResultCsv(run_coaxial(
         "open_loop", fmu,
         "--stop 10 --step 0.01 --set trim_speed=0 --set initial_altitude=100 --set initial_heading=0.5235987755982988"
         " --record-only north --record-only east --record-only down --record-only heading --events " + open_wind)),
@@ -138,7 +138,7 @@ TEST(CoaxialHover, integrators_absorb_a_half_degree_error_in_every_trim) {
         std::snprintf(buf, sizeof buf, " --set hover.%s_trim=%.17g", name.c_str(), value + d);
         sets += buf;
     }
-    const ResultCsv r(run_master("mistrim", kSsp, record_options() + sets));
+    const ResultCsv r(run_coaxial("mistrim", kCoaxialSsp, record_options() + sets));
     const Excursion x = excursion(r);
     print("every trim 0.5 deg off", x);
     EXPECT_TRUE(x.finite);

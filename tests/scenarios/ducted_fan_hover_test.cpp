@@ -14,7 +14,7 @@ using namespace rotorsim::test;
 
 namespace {
 
-const std::string kSsp = std::string(ROTORSIM_FMU_DIR) + "/../scenarios/ducted_fan_hover.ssp";
+const std::string kDuctedFanSsp = std::string(ROTORSIM_FMU_DIR) + "/../scenarios/ducted_fan_hover.ssp";
 
 struct Peak {
     double horizontal = 0, vertical = 0, end_horizontal = 0;
@@ -34,14 +34,14 @@ Peak peak(const ResultCsv& r, const std::string& prefix) {
     return p;
 }
 
-std::string run_master(const std::string& tag, const std::string& target, const std::string& options) {
+std::string run_ducted_fan(const std::string& tag, const std::string& target, const std::string& options) {
     const std::string out = std::string(ROTORSIM_WORK_DIR) + "/ducted_fan_hover_" + tag + ".csv";
     const std::string cmd = std::string(ROTORSIM_MASTER) + " run " + target + " --no-progress " + options + " --output " + out;
     EXPECT_EQ(run(cmd), 0) << cmd;
     return out;
 }
 
-std::string events_file(const std::string& tag, const std::string& text) {
+std::string ducted_fan_events_file(const std::string& tag, const std::string& text) {
     const std::string path = std::string(ROTORSIM_WORK_DIR) + "/ducted_fan_hover_" + tag + ".events";
     std::ofstream(path) << text;
     return path;
@@ -53,8 +53,8 @@ std::string events_file(const std::string& tag, const std::string& text) {
 // 0.35 m), recovered to the millimetre by 30 s. Without the controller the same step (10 s)
 // carries the trimmed vehicle far away.
 TEST(DuctedFanHover, holds_the_hover_within_1_m_for_30_s_through_a_2_m_s_wind_step) {
-    const std::string wind = events_file("wind", "at 2 step heli.wind_north 2\n");
-    const Peak x = peak(ResultCsv(run_master("wind", kSsp,
+    const std::string wind = ducted_fan_events_file("wind", "at 2 step heli.wind_north 2\n");
+    const Peak x = peak(ResultCsv(run_ducted_fan("wind", kDuctedFanSsp,
                                              "--record-only heli.north --record-only heli.east --record-only heli.down"
                                              " --events " + wind)),
                         "heli.");
@@ -66,8 +66,8 @@ TEST(DuctedFanHover, holds_the_hover_within_1_m_for_30_s_through_a_2_m_s_wind_st
     EXPECT_GT(x.horizontal, 0.1) << "the step should have moved the vehicle";
     EXPECT_LT(x.end_horizontal, 0.1 * x.horizontal) << "not recovering";
 
-    const std::string open_wind = events_file("open_wind", "at 2 step wind_north 2\n");
-    const Peak open = peak(ResultCsv(run_master("open_loop", std::string(ROTORSIM_FMU_DIR) + "/DuctedFan.fmu",
+    const std::string open_wind = ducted_fan_events_file("open_wind", "at 2 step wind_north 2\n");
+    const Peak open = peak(ResultCsv(run_ducted_fan("open_loop", std::string(ROTORSIM_FMU_DIR) + "/DuctedFan.fmu",
                                                 "--stop 10 --step 0.01 --set trim_speed=0 --set initial_altitude=100"
                                                 " --record-only north --record-only east --record-only down --events " +
                                                     open_wind)),

@@ -17,7 +17,7 @@ using namespace rotorsim::test;
 
 namespace {
 
-const std::string kSsp = std::string(ROTORSIM_FMU_DIR) + "/../scenarios/ship_landing.ssp";
+const std::string kShipLandingSsp = std::string(ROTORSIM_FMU_DIR) + "/../scenarios/ship_landing.ssp";
 
 struct Landing {
     bool touched = false;
@@ -50,7 +50,7 @@ Landing analyse(const ResultCsv& r) {
 std::string run_scenario(const std::string& tag, const std::string& extra, int* status) {
     const std::string out = std::string(ROTORSIM_WORK_DIR) + "/ship_landing_" + tag + ".csv";
     const std::string err = std::string(ROTORSIM_WORK_DIR) + "/ship_landing_" + tag + ".stderr";
-    const std::string cmd = std::string(ROTORSIM_MASTER) + " run " + kSsp + " --no-progress " + extra +
+    const std::string cmd = std::string(ROTORSIM_MASTER) + " run " + kShipLandingSsp + " --no-progress " + extra +
                             " --output " + out + " 2> " + err;
     *status = run(cmd);
     return out;

@@ -8,7 +8,11 @@ if(ROTORSIM_SANITIZE)
   target_compile_definitions(validation_analysis PRIVATE ROTORSIM_SANITIZE=1)
 endif()
 gtest_discover_tests(validation_analysis TEST_PREFIX "validation." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
-rotorsim_precompile(validation_analysis gtest_eigen)
+# A unity build compiles this program as one translation unit (tests/CMakeLists.txt): a
+# precompiled header would be parsed once to save parsing once.
+if(NOT ROTORSIM_TEST_UNITY_BUILD)
+  rotorsim_precompile(validation_analysis gtest_eigen)
+endif()
 
 # The CLI writes the Bo105 trim plot with the flight test overlaid (gnuplot is a dependency).
 if(TARGET rotorsim_cli)

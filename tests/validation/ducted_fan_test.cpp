@@ -17,12 +17,13 @@
 #include "analysis/uncertainty.hpp"
 #include "vehicle/data_table.hpp"
 #include "vehicle/rotorcraft_model.hpp"
+#include "test_angles.hpp"
 
 using namespace rotorsim;
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using rotorsim::test::kDeg;
 
 analysis::TrimResult trim_at(vehicle::RotorcraftModel& m, double speed) {
     analysis::FlightCondition fc;

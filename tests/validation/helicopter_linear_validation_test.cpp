@@ -11,12 +11,13 @@
 #include "analysis/rotorcraft_trim.hpp"
 #include "math/quaternion.hpp"
 #include "ode/rk4.hpp"
+#include "test_angles.hpp"
 
 using namespace rotorsim;
 
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
+using rotorsim::test::kDegPerRad;
 
 const analysis::Mode* find_mode(const std::vector<analysis::Mode>& modes, const std::string& name) {
     for (const auto& m : modes)
@@ -205,7 +206,7 @@ PumaDoublets::Response minus(const PumaDoublets::Response& a, const PumaDoublets
 // (collective u: 0.59 of the tolerance, 10.5 % of its peak; all others <= 0.26 of it).
 TEST(PumaLinearisation, linear_and_nonlinear_responses_to_a_small_doublet_agree_over_2_s) {
     PumaDoublets rig;
-    const double amp = 0.25 / kDeg;
+    const double amp = 0.25 / kDegPerRad;
     const auto free = rig.nonlinear(0, 0.0);
     for (int control = 0; control < 4; ++control) {
         const auto nl = minus(rig.nonlinear(control, amp), free);
@@ -225,7 +226,7 @@ TEST(PumaLinearisation, at_0_5_deg_the_difference_is_the_quadratic_part_and_the_
     // u difference of the plain response grows x4 from 0.25 to 0.5 deg for the collective (measured
     // 4.08) and the tail collective (3.97).
     PumaDoublets rig;
-    const double amp = 0.5 / kDeg;
+    const double amp = 0.5 / kDegPerRad;
     const auto free = rig.nonlinear(0, 0.0);
     for (int control = 0; control < 4; ++control) {
         const auto plus = rig.nonlinear(control, amp);
@@ -279,7 +280,7 @@ TEST(PumaTrimmedStart, five_seconds_with_the_trimmed_controls_held_stay_within_0
             m.end_of_step(i * h, (i + 1) * h, x);
             const auto s = padfield_state(x);
             for (int k : {0, 1, 4}) dv = std::max(dv, std::abs(s(k) - s0(k)));
-            for (int k : {3, 6}) da = std::max(da, std::abs(s(k) - s0(k)) * kDeg);
+            for (int k : {3, 6}) da = std::max(da, std::abs(s(k) - s0(k)) * kDegPerRad);
         }
         EXPECT_LT(dv, 0.2) << "V = " << speed;
         EXPECT_LT(da, 0.2) << "V = " << speed;

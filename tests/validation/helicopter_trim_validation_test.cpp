@@ -10,6 +10,7 @@
 
 #include "analysis/rotorcraft_trim.hpp"
 #include "analysis/published_trim_data.hpp"
+#include "test_angles.hpp"
 
 using namespace rotorsim;
 using analysis::FlightCondition;
@@ -17,7 +18,7 @@ using analysis::TrimResult;
 
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
+using rotorsim::test::kDegPerRad;
 constexpr double kKt = 1852.0 / 3600.0;
 
 std::vector<TrimResult> sweep(const std::string& vehicle, double v0, double v1, double dv, double chi = 0.0,
@@ -61,8 +62,8 @@ TEST(PumaTrim, forward_sweep_0_to_80_mps_converges_everywhere_with_the_thesis_tr
                                [](auto& a, auto& b) { return a.control("collective") < b.control("collective"); });
     EXPECT_GT(it->condition.speed, 25.0);
     EXPECT_LT(it->condition.speed, 50.0);
-    EXPECT_GT((s.front().control("collective") - it->control("collective")) * kDeg, 1.5);
-    EXPECT_GT((s.back().control("collective") - it->control("collective")) * kDeg, 1.5);
+    EXPECT_GT((s.front().control("collective") - it->control("collective")) * kDegPerRad, 1.5);
+    EXPECT_GT((s.back().control("collective") - it->control("collective")) * kDegPerRad, 1.5);
     // Longitudinal cyclic moves forward at every step (R-frame theta1s decreasing; Fig. 5.6).
     for (std::size_t i = 1; i < s.size(); ++i)
         EXPECT_LT(s[i].control("longitudinal_cyclic"), s[i - 1].control("longitudinal_cyclic")) << i;
@@ -76,7 +77,7 @@ TEST(PumaTrim, forward_sweep_0_to_80_mps_converges_everywhere_with_the_thesis_tr
     for (std::size_t i = imax; i < 30; ++i)
         if (s[i].control("lateral_cyclic") < s[imin].control("lateral_cyclic")) imin = i;
     EXPECT_GT(s[imin].condition.speed, 28.0);
-    EXPECT_LT(s[imin].control("lateral_cyclic"), s[imax].control("lateral_cyclic") - 0.1 / kDeg);
+    EXPECT_LT(s[imin].control("lateral_cyclic"), s[imax].control("lateral_cyclic") - 0.1 / kDegPerRad);
     EXPECT_GT(s.back().control("lateral_cyclic"), s[imin].control("lateral_cyclic"));
 
     // Spec §10.1 (P) table, Puma 5805 kg, psi1 = 0, 3-state inflow; the spec expects agreement to
@@ -88,12 +89,12 @@ TEST(PumaTrim, forward_sweep_0_to_80_mps_converges_everywhere_with_the_thesis_tr
     for (const auto& row : rows) {
         const auto& r = at(s, row.v);
         const double tol = row.v < 40 ? 0.05 : 0.2;
-        EXPECT_NEAR(r.control("collective") * kDeg, row.th0, tol) << row.v;
-        EXPECT_NEAR(r.control("longitudinal_cyclic") * kDeg, row.th1s, tol) << row.v;
-        EXPECT_NEAR(r.control("lateral_cyclic") * kDeg, row.th1c, tol) << row.v;
-        EXPECT_NEAR(r.control("tail_collective") * kDeg, row.thT, tol) << row.v;
-        EXPECT_NEAR(r.pitch * kDeg, row.pitch, tol) << row.v;
-        EXPECT_NEAR(r.roll * kDeg, row.roll, tol) << row.v;
+        EXPECT_NEAR(r.control("collective") * kDegPerRad, row.th0, tol) << row.v;
+        EXPECT_NEAR(r.control("longitudinal_cyclic") * kDegPerRad, row.th1s, tol) << row.v;
+        EXPECT_NEAR(r.control("lateral_cyclic") * kDegPerRad, row.th1c, tol) << row.v;
+        EXPECT_NEAR(r.control("tail_collective") * kDegPerRad, row.thT, tol) << row.v;
+        EXPECT_NEAR(r.pitch * kDegPerRad, row.pitch, tol) << row.v;
+        EXPECT_NEAR(r.roll * kDegPerRad, row.roll, tol) << row.v;
     }
 }
 
@@ -104,7 +105,7 @@ TEST(PumaTrim, sideward_flight_both_sides_converges_and_reports_the_tail_rotor_f
         for (const auto& r : s) {
             ASSERT_TRUE(r.converged) << r.message;
             EXPECT_LT(max_raw_residual(r), 1e-7);
-            EXPECT_LT(std::abs(r.control("tail_collective") * kDeg), 30.0) << r.condition.speed;  // bounded
+            EXPECT_LT(std::abs(r.control("tail_collective") * kDegPerRad), 30.0) << r.condition.speed;  // bounded
             if (r.output("tail_rotor.lower_branch") != 0) lower_seen = true;
         }
         if (side > 0) {
@@ -115,18 +116,18 @@ TEST(PumaTrim, sideward_flight_both_sides_converges_and_reports_the_tail_rotor_f
             EXPECT_TRUE(at(s, 22).output("tail_rotor.lower_branch") != 0);
             EXPECT_NE(at(s, 22).note.find("branch changed"), std::string::npos) << at(s, 22).note;
             EXPECT_TRUE(at(s, 20).output("tail_rotor.vortex_ring") != 0);  // flagged before the fold
-            EXPECT_NEAR(at(s, 10).control("tail_collective") * kDeg, 6.19, 0.05);
-            EXPECT_NEAR(at(s, 20).control("tail_collective") * kDeg, 1.33, 0.05);
-            EXPECT_NEAR(at(s, 30).control("tail_collective") * kDeg, -14.58, 0.2);
-            EXPECT_NEAR(at(s, 30).roll * kDeg, 10.10, 0.2);
-            EXPECT_NEAR(at(s, 30).control("collective") * kDeg, 14.35, 0.2);
+            EXPECT_NEAR(at(s, 10).control("tail_collective") * kDegPerRad, 6.19, 0.05);
+            EXPECT_NEAR(at(s, 20).control("tail_collective") * kDegPerRad, 1.33, 0.05);
+            EXPECT_NEAR(at(s, 30).control("tail_collective") * kDegPerRad, -14.58, 0.2);
+            EXPECT_NEAR(at(s, 30).roll * kDegPerRad, 10.10, 0.2);
+            EXPECT_NEAR(at(s, 30).control("collective") * kDegPerRad, 14.35, 0.2);
         } else {
             EXPECT_FALSE(lower_seen);
             for (std::size_t i = 1; i < s.size(); ++i)
                 EXPECT_GT(s[i].control("tail_collective"), s[i - 1].control("tail_collective"));
-            EXPECT_NEAR(at(s, 20).control("tail_collective") * kDeg, 16.14, 0.05);
-            EXPECT_NEAR(at(s, 30).control("tail_collective") * kDeg, 22.96, 0.2);
-            EXPECT_NEAR(at(s, 30).roll * kDeg, -5.86, 0.2);
+            EXPECT_NEAR(at(s, 20).control("tail_collective") * kDegPerRad, 16.14, 0.05);
+            EXPECT_NEAR(at(s, 30).control("tail_collective") * kDegPerRad, 22.96, 0.2);
+            EXPECT_NEAR(at(s, 30).roll * kDegPerRad, -5.86, 0.2);
         }
     }
 }
@@ -156,7 +157,7 @@ TEST(PumaTrim, trim_repeats_every_90_deg_of_first_blade_azimuth) {
     auto trim_at = [&](double psi1_deg) {
         FlightCondition f;
         f.speed = 60;
-        f.psi1 = psi1_deg / kDeg;
+        f.psi1 = psi1_deg / kDegPerRad;
         return analysis::trim(m, f);
     };
     for (double p : {0.0, 30.0, 55.0}) {
@@ -169,7 +170,7 @@ TEST(PumaTrim, trim_repeats_every_90_deg_of_first_blade_azimuth) {
         EXPECT_NEAR(a.pitch, c.pitch, 1e-9);
     }
     // Within the period the trim does move (spec §10: spread 0.30 deg theta1s at 60 m/s).
-    EXPECT_GT(std::abs(trim_at(0).control("longitudinal_cyclic") - trim_at(30).control("longitudinal_cyclic")) * kDeg,
+    EXPECT_GT(std::abs(trim_at(0).control("longitudinal_cyclic") - trim_at(30).control("longitudinal_cyclic")) * kDegPerRad,
               0.05);
 }
 
@@ -177,20 +178,20 @@ TEST(PumaTrim, steady_turn_and_climb_trim_to_zero_derivatives) {
     vehicle::RotorcraftModel m(vehicle::builtin_configuration("puma"));
     FlightCondition turn;
     turn.speed = 40;
-    turn.turn_rate = 6.0 / kDeg;  // rate-one-ish turn to starboard
+    turn.turn_rate = 6.0 / kDegPerRad;  // rate-one-ish turn to starboard
     const auto t = analysis::trim(m, turn);
     EXPECT_LT(max_raw_residual(t), 1e-7);
     // Coordinated-turn bank: tan(phi) ~ V psi_dot / g (within a few deg: sideslip, rotor side force).
-    EXPECT_NEAR(t.roll * kDeg, std::atan(40 * 6.0 / kDeg / 9.80665) * kDeg, 3.0);
+    EXPECT_NEAR(t.roll * kDegPerRad, std::atan(40 * 6.0 / kDegPerRad / 9.80665) * kDegPerRad, 3.0);
     FlightCondition climb;
     climb.speed = 30;
-    climb.gamma = 5.0 / kDeg;
+    climb.gamma = 5.0 / kDegPerRad;
     const auto c = analysis::trim(m, climb);
     FlightCondition level = climb;
     level.gamma = 0;
     const auto l = analysis::trim(m, level);
     EXPECT_LT(max_raw_residual(c), 1e-7);
-    EXPECT_GT(c.output("main_rotor.power") - l.output("main_rotor.power"), 0.8 * 5805 * 9.80665 * 30 * std::sin(5.0 / kDeg));
+    EXPECT_GT(c.output("main_rotor.power") - l.output("main_rotor.power"), 0.8 * 5805 * 9.80665 * 30 * std::sin(5.0 / kDegPerRad));
 }
 
 TEST(Bo105Trim, hover_at_the_cr3144_loading_matches_the_published_trim) {
@@ -200,15 +201,15 @@ TEST(Bo105Trim, hover_at_the_cr3144_loading_matches_the_published_trim) {
     m.mass = pub.mass, m.ixx = pub.ixx, m.iyy = pub.iyy, m.izz = pub.izz, m.ixz = pub.ixz;
     m.initialize(0);
     const auto r = analysis::trim(m, FlightCondition{});
-    EXPECT_NEAR(r.control("collective") * kDeg, pub.collective, 1.5);
-    EXPECT_NEAR(r.pitch * kDeg, pub.pitch, 1.5);
-    EXPECT_NEAR(r.roll * kDeg, pub.roll, 1.5);
-    EXPECT_NEAR(r.control("longitudinal_cyclic") * kDeg, -pub.b1s, 1.5);
-    EXPECT_NEAR(r.control("lateral_cyclic") * kDeg, -pub.a1s, 1.5);
-    EXPECT_NEAR(r.control("tail_collective") * kDeg, pub.tail_collective, 1.5);
-    RecordProperty("theta0_deg", std::to_string(r.control("collective") * kDeg));
-    RecordProperty("pitch_deg", std::to_string(r.pitch * kDeg));
-    RecordProperty("roll_deg", std::to_string(r.roll * kDeg));
+    EXPECT_NEAR(r.control("collective") * kDegPerRad, pub.collective, 1.5);
+    EXPECT_NEAR(r.pitch * kDegPerRad, pub.pitch, 1.5);
+    EXPECT_NEAR(r.roll * kDegPerRad, pub.roll, 1.5);
+    EXPECT_NEAR(r.control("longitudinal_cyclic") * kDegPerRad, -pub.b1s, 1.5);
+    EXPECT_NEAR(r.control("lateral_cyclic") * kDegPerRad, -pub.a1s, 1.5);
+    EXPECT_NEAR(r.control("tail_collective") * kDegPerRad, pub.tail_collective, 1.5);
+    RecordProperty("theta0_deg", std::to_string(r.control("collective") * kDegPerRad));
+    RecordProperty("pitch_deg", std::to_string(r.pitch * kDegPerRad));
+    RecordProperty("roll_deg", std::to_string(r.roll * kDegPerRad));
 }
 
 TEST(Bo105Trim, forward_flight_against_the_digitised_padfield_flight_test) {
@@ -226,9 +227,9 @@ TEST(Bo105Trim, forward_flight_against_the_digitised_padfield_flight_test) {
         for (std::size_t i = 1; i < s.size(); ++i)
             if (s[i].condition.speed >= v) {
                 const double t = (v - s[i - 1].condition.speed) / (s[i].condition.speed - s[i - 1].condition.speed);
-                return ((1 - t) * field(s[i - 1]) + t * field(s[i])) * kDeg;
+                return ((1 - t) * field(s[i - 1]) + t * field(s[i])) * kDegPerRad;
             }
-        return field(s.back()) * kDeg;
+        return field(s.back()) * kDegPerRad;
     };
     auto control = [](const char* name) { return Field([name](const TrimResult& r) { return r.control(name); }); };
     auto check = [&](const auto& table, const Field& field, double tol_point, double tol_mean, const char* what) {

@@ -19,8 +19,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::size_t count_lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
-
 const char* kSsdHead = R"(<?xml version="1.0" encoding="UTF-8"?>
 <ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
     xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
@@ -261,7 +259,7 @@ bool wait_for_lines(const std::string& path, std::size_t lines, double seconds) 
 }
 
 // Every completed row up to the one before the failing step, each complete: 0, 0.1, .. 0.5.
-void expect_rows_up_to_half(const std::string& csv) {
+void expect_whole_rows_up_to_half(const std::string& csv) {
     auto rows = csv_rows(csv);
     ASSERT_EQ(rows.size(), 7u) << csv;
     EXPECT_EQ(rows.back().size(), rows.front().size());
@@ -275,7 +273,7 @@ TEST(Robustness, ACrashInsideAnFmuLeavesEveryCompletedRowAndNoTemporaryFolder) {
     Sandbox sb;
     auto r = run_master(sb, {"run", test_fmu("Crashing"), "--stop", "1", "--step", "0.1", "-o", "out.csv"});
     EXPECT_NE(r.code, 0) << r.err;
-    expect_rows_up_to_half(read_text(sb.cwd + "/out.csv"));
+    expect_whole_rows_up_to_half(read_text(sb.cwd + "/out.csv"));
     EXPECT_TRUE(becomes_empty(sb.tmp, 2.0)) << "the clean-up process removes the folder of a crashed run";
 }
 
@@ -286,7 +284,7 @@ TEST(Robustness, SigkillLeavesNoTemporaryFolder) {
     kill(pid, SIGKILL);
     auto r = wait_master(sb, pid);
     EXPECT_EQ(r.code, 128 + SIGKILL);
-    expect_rows_up_to_half(read_text(sb.cwd + "/out.csv"));
+    expect_whole_rows_up_to_half(read_text(sb.cwd + "/out.csv"));
     EXPECT_TRUE(becomes_empty(sb.tmp, 2.0));
 }
 
@@ -306,7 +304,7 @@ TEST(Robustness, SigtermEndsARunStuckInsideAnFmuCallWithinTheGrace) {
               std::string::npos)
         << r.err;
     EXPECT_NE(r.err.find("which did not stop within 2 s; ended there\n"), std::string::npos) << r.err;
-    expect_rows_up_to_half(read_text(sb.cwd + "/out.csv"));
+    expect_whole_rows_up_to_half(read_text(sb.cwd + "/out.csv"));
     EXPECT_TRUE(Sandbox::listing(sb.tmp).empty()) << "removed before the master ended";
 }
 
@@ -323,6 +321,6 @@ TEST(Robustness, TheStepTimeoutEndsAnInProcessRunWithTheCallNamed) {
               std::string::npos)
         << r.err;
     EXPECT_NE(r.err.find("did not return within 1 s (--step-timeout)"), std::string::npos) << r.err;
-    expect_rows_up_to_half(read_text(sb.cwd + "/out.csv"));
+    expect_whole_rows_up_to_half(read_text(sb.cwd + "/out.csv"));
     EXPECT_TRUE(Sandbox::listing(sb.tmp).empty());
 }

@@ -98,7 +98,7 @@ std::string setup(const Sandbox& sb, const std::string& ssd) {
     return sb.files + "/SystemStructure.ssd";
 }
 
-struct Table {
+struct SspTable {
     std::vector<std::string> header;
     std::vector<std::vector<std::string>> rows;
     std::size_t col(const std::string& n) const {
@@ -110,9 +110,9 @@ struct Table {
     double at(std::size_t row, const std::string& n) const { return std::stod(rows[row][col(n)]); }
 };
 
-Table table(const std::string& csv) {
+SspTable ssp_table(const std::string& csv) {
     auto r = csv_rows(csv);
-    Table t;
+    SspTable t;
     t.header = r.at(0);
     t.rows.assign(r.begin() + 1, r.end());
     return t;
@@ -126,7 +126,7 @@ TEST(Ssp, GaussSeidelChainWithSsvInlineSetAndSystemConnectors) {
     // The unmatched .ssv name and the unconnected input B.n are warned about, not fatal.
     EXPECT_NE(r.err.find("Parameter \"not_there\""), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("input B.n is not connected"), std::string::npos) << r.err;
-    Table t = table(read_text(sb.cwd + "/gs.csv"));
+    SspTable t = ssp_table(read_text(sb.cwd + "/gs.csv"));
     EXPECT_EQ(t.header.front(), "time");
     EXPECT_EQ(t.header.back(), "root.out");
     ASSERT_EQ(t.rows.size(), 5u);  // 0, 0.25, ..., 1 from the rotorsim annotation
@@ -150,7 +150,7 @@ TEST(Ssp, JacobiDelaysTheCoupledSignalByExactlyOneStep) {
     auto ja = run_master(sb, {"run", ssd, "-o", "ja.csv", "--algorithm", "jacobi"});
     ASSERT_EQ(gs.code, 0) << gs.err;
     ASSERT_EQ(ja.code, 0) << ja.err;
-    Table g = table(read_text(sb.cwd + "/gs.csv")), j = table(read_text(sb.cwd + "/ja.csv"));
+    SspTable g = ssp_table(read_text(sb.cwd + "/gs.csv")), j = ssp_table(read_text(sb.cwd + "/ja.csv"));
     ASSERT_EQ(g.rows.size(), j.rows.size());
     // Initialization propagates values in both algorithms.
     EXPECT_EQ(j.at(0, "B.y"), 0.0);
@@ -167,7 +167,7 @@ TEST(Ssp, SetOverridesBindingsAndSystemConnectorsCanBeSet) {
     auto r = run_master(sb, {"run", ssd, "-o", "out.csv", "--set", "A.k=-1", "--set", "root.cmd=5", "--stop", "0.5",
                              "--step", "0.5", "--record", "B.t_local"});
     ASSERT_EQ(r.code, 0) << r.err;
-    Table t = table(read_text(sb.cwd + "/out.csv"));
+    SspTable t = ssp_table(read_text(sb.cwd + "/out.csv"));
     ASSERT_EQ(t.rows.size(), 2u);
     EXPECT_NEAR(t.at(1, "A.x"), -0.5, 1e-12);
     EXPECT_EQ(t.rows[1][t.col("A.m")], "10");

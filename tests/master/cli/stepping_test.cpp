@@ -48,7 +48,7 @@ std::string system_ssd(const std::vector<Part>& parts, const std::vector<std::pa
     return s;
 }
 
-std::string setup(const Sandbox& sb, const std::string& ssd) {
+std::string setup_gain_lag_feedthrough(const Sandbox& sb, const std::string& ssd) {
     fs::create_directories(sb.files + "/resources");
     for (const char* f : {"Gain", "Lag", "Feedthrough"})
         fs::copy_file(test_fmu(f), sb.files + "/resources/" + f + ".fmu", fs::copy_options::overwrite_existing);
@@ -56,7 +56,7 @@ std::string setup(const Sandbox& sb, const std::string& ssd) {
     return sb.files + "/system.ssd";
 }
 
-struct Table {
+struct ResultTable {
     std::vector<std::string> header;
     std::vector<std::vector<double>> rows;
     std::size_t col(const std::string& n) const {
@@ -68,9 +68,9 @@ struct Table {
     double at(std::size_t row, const std::string& n) const { return rows.at(row).at(col(n)); }
 };
 
-Table table(const std::string& path) {
+ResultTable result_table(const std::string& path) {
     auto r = csv_rows(read_text(path));
-    Table t;
+    ResultTable t;
     t.header = r.at(0);
     for (std::size_t i = 1; i < r.size(); ++i) {
         std::vector<double> row;
@@ -80,13 +80,6 @@ Table table(const std::string& path) {
     return t;
 }
 
-std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
-    a.insert(a.end(), b.begin(), b.end());
-    return a;
-}
-
-std::size_t count_lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
-
 // ---- multirate ---------------------------------------------------------------------------
 // S (every 5 base steps) integrates 1: S.x = t at its points. F (base step 0.01) integrates
 // S.x as it sees it. G (every 5 base steps) integrates F.x sampled at its step starts.
@@ -95,7 +88,7 @@ const std::vector<std::string> kIntegrators = {"--set", "S.tau=0", "--set", "S.k
                                                "--rate", "S=5", "--rate", "G=5", "--no-progress"};
 
 std::string multirate_system(const Sandbox& sb) {
-    return setup(sb, system_ssd({{"S", "Lag", "x"}, {"F", "Lag", "x"}, {"G", "Lag", "x"}},
+    return setup_gain_lag_feedthrough(sb, system_ssd({{"S", "Lag", "x"}, {"F", "Lag", "x"}, {"G", "Lag", "x"}},
                                 {{"S.x", "F.u"}, {"F.x", "G.u"}}, 0.5));
 }
 
@@ -104,7 +97,7 @@ TEST(Multirate, HeldOutputsAndSampledInputsGiveTheClosedForm) {
     auto ssd = multirate_system(sb);
     auto r = run_master(sb, with({"run", ssd, "-o", "mr.csv"}, kIntegrators));
     ASSERT_EQ(r.code, 0) << r.err;
-    Table t = table(sb.cwd + "/mr.csv");
+    ResultTable t = result_table(sb.cwd + "/mr.csv");
     ASSERT_EQ(t.rows.size(), 51u);  // rows on the base grid
     const double h = 0.01, H = 0.05;
     std::vector<double> f_at(51);   // F.x at t_j
@@ -129,7 +122,7 @@ TEST(Multirate, ExtrapolatedOutputsGiveTheClosedForm) {
     auto ssd = multirate_system(sb);
     auto r = run_master(sb, with({"run", ssd, "-o", "mr.csv", "--extrapolate"}, kIntegrators));
     ASSERT_EQ(r.code, 0) << r.err;
-    Table t = table(sb.cwd + "/mr.csv");
+    ResultTable t = result_table(sb.cwd + "/mr.csv");
     ASSERT_EQ(t.rows.size(), 51u);
     const double h = 0.01, H = 0.05;
     // S.x = t is linear: extrapolated from its last two points it is exact, from t = 0.05 on
@@ -185,10 +178,10 @@ struct Gains {
 const Gains kGains{0.5, 1, 2, -0.8, -1, 1};
 
 std::string loop_system(const Sandbox& sb, const std::string& fmu = "Gain") {
-    return setup(sb, system_ssd({{"A", fmu, "y"}, {"B", fmu, "y"}}, {{"A.y", "B.u"}, {"B.y", "A.u"}}, 1));
+    return setup_gain_lag_feedthrough(sb, system_ssd({{"A", fmu, "y"}, {"B", fmu, "y"}}, {{"A.y", "B.u"}, {"B.y", "A.u"}}, 1));
 }
 
-void expect_at_fixed_point(const Table& t, const Gains& g) {
+void expect_at_fixed_point(const ResultTable& t, const Gains& g) {
     ASSERT_EQ(t.rows.size(), 11u);
     for (std::size_t i = 0; i < t.rows.size(); ++i) {
         const double time = t.at(i, "time");
@@ -226,7 +219,7 @@ TEST(Loops, IteratedLoopIsAtTheFixedPointAtInitializationAndEveryStep) {
                   std::string::npos)
             << r.err;
         EXPECT_NE(r.err.find("10 steps solved"), std::string::npos) << r.err;
-        expect_at_fixed_point(table(sb.cwd + "/" + name), kGains);
+        expect_at_fixed_point(result_table(sb.cwd + "/" + name), kGains);
     }
     // In-process and isolated runs make the same calls: the same rows.
     EXPECT_EQ(read_text(sb.cwd + "/loop0.csv"), read_text(sb.cwd + "/loop4.csv"));
@@ -241,7 +234,7 @@ TEST(Loops, DelayOptionKeepsTheOneStepDelay) {
                          "delay\n"),
               std::string::npos)
         << r.err;
-    Table t = table(sb.cwd + "/d.csv");
+    ResultTable t = result_table(sb.cwd + "/d.csv");
     ASSERT_EQ(t.rows.size(), 11u);
     // Gauss-Seidel with the delay: A steps with B.y from t, B with A.y from t + h.
     double yb = kGains.y2(0);  // the initialization exchange still settles t = 0 (|a c| < 1)
@@ -291,7 +284,7 @@ TEST(Loops, NonConvergingLoopFailsWithOneLine) {
         << r.err;
     r = run_master(sb, with({"run", ssd, "--step", "0.1", "-o", "nt.csv", "--record", "A.u"}, g.sets()));
     ASSERT_EQ(r.code, 0) << r.err;
-    Table t = table(sb.cwd + "/nt.csv");
+    ResultTable t = result_table(sb.cwd + "/nt.csv");
     for (std::size_t i = 0; i < t.rows.size(); ++i) EXPECT_NEAR(t.at(i, "A.y"), g.y1(0), 1e-10);  // -1
     // a c = 1: the Newton matrix is singular (no or infinitely many solutions).
     Gains s{2, 1, 0, 0.5, 0, 0};
@@ -325,7 +318,7 @@ TEST(Loops, WithoutFmuStateTheStepsCarryADelay) {
                          "canGetAndSetFMUstate: A, B); it is solved at initialization\n"),
               std::string::npos)
         << r.err;
-    Table t = table(sb.cwd + "/n.csv");
+    ResultTable t = result_table(sb.cwd + "/n.csv");
     EXPECT_NEAR(t.at(0, "A.y"), kGains.y1(0), 1e-10);  // solved at initialization
     EXPECT_GT(std::abs(t.at(5, "A.y") - kGains.y1(0.5)), 1e-3);
 }
@@ -335,7 +328,7 @@ TEST(Loops, WithoutFmuStateTheStepsCarryADelay) {
 const std::vector<std::string> kStiff = {"--set", "A.tau=1e-3", "--set", "A.x0=1", "--set", "B.k=-1",
                                          "--set", "B.c=1", "--no-progress"};
 
-double interpolate(const Table& t, const std::string& col, double time) {
+double interpolate(const ResultTable& t, const std::string& col, double time) {
     const std::size_t c = t.col(col);
     auto it = std::lower_bound(t.rows.begin(), t.rows.end(), time,
                                [](const std::vector<double>& row, double x) { return row[0] < x; });
@@ -349,7 +342,7 @@ double interpolate(const Table& t, const std::string& col, double time) {
 
 TEST(VariableStep, StiffPairRejectsStepsAndStaysWithinToleranceOfAFineReference) {
     Sandbox sb;
-    auto ssd = setup(sb, system_ssd({{"A", "Lag", "x"}, {"B", "Lag", "x"}}, {{"B.x", "A.u"}, {"A.x", "B.u"}}, 2));
+    auto ssd = setup_gain_lag_feedthrough(sb, system_ssd({{"A", "Lag", "x"}, {"B", "Lag", "x"}}, {{"B.x", "A.u"}, {"A.x", "B.u"}}, 2));
     const double tol = 1e-3;
     auto v = run_master(sb, with({"run", ssd, "--variable-step", "--tolerance", "1e-3", "--step", "0.1", "-o", "v.csv"},
                                  kStiff));
@@ -361,7 +354,7 @@ TEST(VariableStep, StiffPairRejectsStepsAndStaysWithinToleranceOfAFineReference)
     EXPECT_GT(rejected, 0u);  // the first step of 0.1 s cannot pass: A moves in milliseconds
     auto f = run_master(sb, with({"run", ssd, "--step", "2e-5", "-o", "ref.csv"}, kStiff));
     ASSERT_EQ(f.code, 0) << f.err;
-    Table var = table(sb.cwd + "/v.csv"), ref = table(sb.cwd + "/ref.csv");
+    ResultTable var = result_table(sb.cwd + "/v.csv"), ref = result_table(sb.cwd + "/ref.csv");
     ASSERT_EQ(var.rows.size(), accepted + 1);  // a row at t0 and at every accepted point
     EXPECT_LT(accepted, 1000u);                // far fewer than the reference's 100000 steps
     EXPECT_DOUBLE_EQ(var.rows.back()[0], 2.0);
@@ -399,14 +392,14 @@ namespace {
 
 TEST(VariableStep, StepsStayWithinMinAndMaxStep) {
     Sandbox sb;
-    auto ssd = setup(sb, system_ssd({{"A", "Lag", "x"}, {"B", "Lag", "x"}}, {{"B.x", "A.u"}, {"A.x", "B.u"}}, 2));
+    auto ssd = setup_gain_lag_feedthrough(sb, system_ssd({{"A", "Lag", "x"}, {"B", "Lag", "x"}}, {{"B.x", "A.u"}, {"A.x", "B.u"}}, 2));
     // 0.01 s is far too long for A's 1 ms transient: those steps are taken anyway, and said so.
     auto r = run_master(sb, with({"run", ssd, "--variable-step", "--tolerance", "1e-3", "--step", "0.1", "--min-step",
                                   "0.01", "--max-step", "0.05", "-o", "v.csv"},
                                  kStiff));
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.err.find("steps accepted at --min-step 0.01 above the tolerance\n"), std::string::npos) << r.err;
-    Table t = table(sb.cwd + "/v.csv");
+    ResultTable t = result_table(sb.cwd + "/v.csv");
     for (std::size_t i = 1; i + 1 < t.rows.size(); ++i) {
         const double h = t.rows[i][0] - t.rows[i - 1][0];
         EXPECT_GE(h, 0.01 * (1 - 1e-9));

@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Columns of a summary or result CSV by name.
-struct Table {
+struct SummaryTable {
     std::vector<std::string> header;
     std::vector<std::vector<std::string>> rows;
     std::size_t col(const std::string& name) const {
@@ -60,9 +60,9 @@ std::vector<std::vector<std::string>> records(const std::string& text) {
     return rows;
 }
 
-Table table(const std::string& text) {
+SummaryTable summary_table(const std::string& text) {
     auto rows = records(text);
-    Table t;
+    SummaryTable t;
     if (rows.empty()) return t;
     t.header = rows[0];
     t.rows.assign(rows.begin() + 1, rows.end());
@@ -73,11 +73,6 @@ Table table(const std::string& text) {
 const std::vector<std::string> kGrid = {"--vary", "k=1:4", "--vary", "x0=0:0.5:2.5", "--metric", "x_final=final(x)",
                                         "--metric", "x_mean=mean(x)", "--metric", "t_cross=time_when(x > 3)",
                                         "--metric", "y_rms=rms(y)", "--pass", "x_final > 3"};
-
-std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
-    a.insert(a.end(), b.begin(), b.end());
-    return a;
-}
 
 const char* kFaultSsd = R"(<?xml version="1.0" encoding="UTF-8"?>
 <ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
@@ -110,7 +105,7 @@ TEST(Sweep, GridWithTwoJobsGivesTheRowsOfSeparateRuns) {
                                  with(kGrid, {"--", "--set", "u=0.5"})));
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.err.find("24 of 24 runs made: 24 ok; 15 pass"), std::string::npos) << r.err;
-    Table t = table(read_text(sb.files + "/summary.csv"));
+    SummaryTable t = summary_table(read_text(sb.files + "/summary.csv"));
     ASSERT_EQ(t.rows.size(), 24u);
     EXPECT_EQ(t.header, (std::vector<std::string>{"run", "k", "x0", "status", "reason", "x_final", "x_mean", "t_cross",
                                                   "y_rms", "pass"}));
@@ -155,7 +150,7 @@ TEST(Sweep, SummaryDoesNotDependOnTheNumberOfJobs) {
     ASSERT_EQ(one.code, 0) << one.err;
     ASSERT_EQ(two.code, 0) << two.err;
     EXPECT_EQ(one.out, two.out);
-    EXPECT_EQ(table(one.out).rows.size(), 24u);
+    EXPECT_EQ(summary_table(one.out).rows.size(), 24u);
 }
 
 TEST(Sweep, UnderMpiGivesTheIdenticalTable) {
@@ -197,7 +192,7 @@ TEST(Sweep, CrashHangAndFailureAreRecordedWhileTheOthersComplete) {
                              sb.files + "/summary.csv", "--", "--set", "Crash.crash_at=10", "--set", "Hang.hang_at=10",
                              "--set", "Fail.fail_at=10"});
     ASSERT_EQ(r.code, 0) << r.err;
-    Table t = table(read_text(sb.files + "/summary.csv"));
+    SummaryTable t = summary_table(read_text(sb.files + "/summary.csv"));
     ASSERT_EQ(t.rows.size(), 5u);
     EXPECT_EQ(t.at(0, "label"), "nominal");
     EXPECT_EQ(t.at(0, "status"), "ok");
@@ -244,7 +239,7 @@ TEST(Sweep, OnlyReproducesOneMonteCarloRunBitForBit) {
     auto one = run_master(sb, with({"sweep", test_fmu("Feedthrough"), "--only", "7", "--results", sb.files + "/one"}, mc));
     ASSERT_EQ(all.code, 0) << all.err;
     ASSERT_EQ(one.code, 0) << one.err;
-    Table ta = table(all.out), to = table(one.out);
+    SummaryTable ta = summary_table(all.out), to = summary_table(one.out);
     ASSERT_EQ(ta.rows.size(), 10u);
     ASSERT_EQ(to.rows.size(), 1u);
     EXPECT_EQ(to.rows[0], ta.rows[7]);
@@ -262,7 +257,7 @@ TEST(Sweep, OnlyReproducesOneMonteCarloRunBitForBit) {
     // Another seed, other values.
     auto other = run_master(sb, {"sweep", test_fmu("Feedthrough"), "--samples", "10", "--seed", "2027", "--dist",
                                  "k=uniform(0.5,2)", "--no-progress"});
-    EXPECT_NE(table(other.out).at(7, "k"), ta.at(7, "k"));
+    EXPECT_NE(summary_table(other.out).at(7, "k"), ta.at(7, "k"));
 }
 
 TEST(Sweep, BadInputIsRefusedBeforeAnyRun) {
@@ -298,7 +293,7 @@ TEST(Sweep, BadInputIsRefusedBeforeAnyRun) {
                              "z=final(no_such_column)", "--no-progress", "-o", out});
     EXPECT_EQ(r.code, 1);
     EXPECT_NE(r.err.find("no column \"no_such_column\""), std::string::npos) << r.err;
-    EXPECT_LT(table(read_text(out)).rows.size(), 50u);
+    EXPECT_LT(summary_table(read_text(out)).rows.size(), 50u);
     // An option the runs refuse (exit 2 in each): the sweep stops too.
     r = run_master(sb, {"sweep", test_fmu("Feedthrough"), "--vary", "k=1:50", "--jobs", "1", "--no-progress", "--",
                         "--no-such-option"});

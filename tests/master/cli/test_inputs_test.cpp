@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Table {
+struct InputsTable {
     std::vector<std::string> header;
     std::vector<std::vector<std::string>> rows;
     std::size_t col(const std::string& n) const {
@@ -30,9 +30,9 @@ struct Table {
     double at(std::size_t row, const std::string& n) const { return std::stod(rows.at(row).at(col(n))); }
 };
 
-Table table(const std::string& csv) {
+InputsTable inputs_table(const std::string& csv) {
     auto r = csv_rows(csv);
-    Table t;
+    InputsTable t;
     t.header = r.at(0);
     t.rows.assign(r.begin() + 1, r.end());
     return t;
@@ -79,7 +79,7 @@ TEST(TestInputs, EventsGiveTheAnalyticInputSequence) {
         const double tau = t - 3.5;
         return 0.5 * std::sin(2 * std::numbers::pi * (1 * tau + (2 - 1) * tau * tau / (2 * 0.375)));
     };
-    Table t = table(read_text(sb.cwd + "/out.csv"));
+    InputsTable t = inputs_table(read_text(sb.cwd + "/out.csv"));
     ASSERT_EQ(t.rows.size(), 33u);
     for (std::size_t k = 0; k < t.rows.size(); ++k) {
         const double tu = 0.125 * static_cast<double>(k == 0 ? 0 : k - 1);
@@ -102,7 +102,7 @@ TEST(TestInputs, AnEventBetweenCommunicationPointsTakesEffectAtTheNextAndIsWarne
                          "(step 0.1); the change takes effect at t=0.30000000000000004"),
               std::string::npos)
         << r.err;
-    Table t = table(read_text(sb.cwd + "/out.csv"));
+    InputsTable t = inputs_table(read_text(sb.cwd + "/out.csv"));
     for (std::size_t k = 0; k < t.rows.size(); ++k)
         EXPECT_EQ(t.at(k, "y"), k >= 4 ? 2 : 0) << "row " << k;  // applied from t_3 = 0.3, seen at t_4
 }
@@ -129,7 +129,7 @@ TEST(TestInputs, InputTableLinearAndHoldAtEveryGridPoint) {
         auto r = run_master(sb, {"run", test_fmu("Feedthrough"), "--input", sb.files + "/in.csv",
                                  "--input-interpolation", mode, "-o", mode + ".csv"});
         ASSERT_EQ(r.code, 0) << r.err;
-        Table t = table(read_text(sb.cwd + "/" + mode + ".csv"));
+        InputsTable t = inputs_table(read_text(sb.cwd + "/" + mode + ".csv"));
         ASSERT_EQ(t.rows.size(), 11u);
         for (std::size_t k = 0; k < t.rows.size(); ++k) {
             const double tu = 0.1 * static_cast<double>(k == 0 ? 0 : k - 1);  // as the master computes t_i
@@ -163,7 +163,7 @@ TEST(TestInputs, ATunableParameterChangesBetweenSteps) {
     auto r = run_master(sb, {"run", sb.files + "/tunable.fmu", "--step", "0.125", "--events", sb.files + "/k.events",
                              "-o", "out.csv"});
     ASSERT_EQ(r.code, 0) << r.err;
-    Table t = table(read_text(sb.cwd + "/out.csv"));
+    InputsTable t = inputs_table(read_text(sb.cwd + "/out.csv"));
     ASSERT_EQ(t.rows.size(), 9u);
     for (std::size_t k = 0; k < t.rows.size(); ++k) {
         const double time = 0.125 * static_cast<double>(k), before = time - 0.125;
@@ -214,7 +214,7 @@ TEST(TestInputs, OnAConnectedInputTheTestInputAddsToTheConnectionWithGaussSeidel
         ASSERT_EQ(r.code, 0) << r.err;
         // A.u has a value now: no "not connected" warning.
         EXPECT_EQ(r.err.find("A.u is not connected"), std::string::npos) << r.err;
-        Table t = table(read_text(sb.cwd + "/" + alg + ".csv"));
+        InputsTable t = inputs_table(read_text(sb.cwd + "/" + alg + ".csv"));
         ASSERT_EQ(t.rows.size(), 7u);
         for (std::size_t k = 0; k < t.rows.size(); ++k) {
             const double h = 0.25;
@@ -292,7 +292,7 @@ TEST(TestInputs, SetEventsAndAnInputColumnMayNotBothGiveAVariable) {
     r = run_master(sb, {"run", test_fmu("Feedthrough"), "--events", sb.files + "/e.events", "--input",
                         sb.files + "/in.csv", "-o", "out.csv"});
     ASSERT_EQ(r.code, 0) << r.err;
-    Table t = table(read_text(sb.cwd + "/out.csv"));
+    InputsTable t = inputs_table(read_text(sb.cwd + "/out.csv"));
     EXPECT_EQ(t.at(6, "y"), 2);
     EXPECT_EQ(t.at(5, "y"), 1);
 }

@@ -10,7 +10,7 @@ using namespace rotorsim::master;
 namespace {
 
 // The message of the InputError parsing `text` throws ("" if none).
-std::string error_of(const std::string& text) {
+std::string events_error(const std::string& text) {
     try {
         parse_events(text, "ev.events");
     } catch (const InputError& e) {
@@ -100,7 +100,7 @@ TEST(EventsFile, EachMistakeIsOneErrorNamingTheFileAndLine) {
                                                       "the largest representable time"},
     };
     for (const auto& [line, expected] : cases) {
-        std::string msg = error_of(std::string("at 0 set u 1  # fine\n") + line + "\nat 3 step u 1\n");
+        std::string msg = events_error(std::string("at 0 set u 1  # fine\n") + line + "\nat 3 step u 1\n");
         EXPECT_EQ(msg.rfind(expected, 0), 0u) << line << "\n  gave: " << msg;
         EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
     }

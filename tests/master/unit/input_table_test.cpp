@@ -9,7 +9,7 @@ using namespace rotorsim::master;
 
 namespace {
 
-std::string error_of(const std::string& text) {
+std::string input_table_error(const std::string& text) {
     try {
         parse_input_table(text, "in.csv");
     } catch (const InputError& e) {
@@ -42,7 +42,7 @@ TEST(InputTable, ErrorsNameFileLineAndColumn) {
         {"", "in.csv: line 1: no header"},
     };
     for (const auto& [text, expected] : cases) {
-        std::string msg = error_of(text);
+        std::string msg = input_table_error(text);
         EXPECT_EQ(msg.rfind(expected, 0), 0u) << text << "\n  gave: " << msg;
     }
 }

@@ -13,7 +13,7 @@ using master_test::replace;
 
 namespace {
 
-std::string error_of(const std::string& xml) {
+std::string stream_error(const std::string& xml) {
     master_test::Sandbox sb;
     master_test::write_text(sb.files + "/md.xml", xml);
     try {
@@ -34,11 +34,11 @@ std::string with_fmi_error() {
 }  // namespace
 
 TEST(ModelDescriptionStream, FmiRuleAloneIsReported) {
-    EXPECT_EQ(error_of(with_fmi_error()), "md.xml: ScalarVariable \"u\" (line 15): input requires a start value");
+    EXPECT_EQ(stream_error(with_fmi_error()), "md.xml: ScalarVariable \"u\" (line 15): input requires a start value");
 }
 
 TEST(ModelDescriptionStream, LaterSchemaViolationOutranksEarlierFmiRule) {
-    EXPECT_EQ(error_of(replace(with_fmi_error(), "<ModelStructure>", "<ModelStructure bogus=\"1\">"))
+    EXPECT_EQ(stream_error(replace(with_fmi_error(), "<ModelStructure>", "<ModelStructure bogus=\"1\">"))
                   .rfind("md.xml: line 28: not valid against fmi2ModelDescription.xsd: Element 'ModelStructure', "
                          "attribute 'bogus'",
                          0),
@@ -48,7 +48,7 @@ TEST(ModelDescriptionStream, LaterSchemaViolationOutranksEarlierFmiRule) {
 TEST(ModelDescriptionStream, LaterMalformedXmlOutranksEarlierFmiRuleAndSchemaViolation) {
     std::string xml = replace(with_fmi_error(), "<ModelStructure>", "<ModelStructure bogus=\"1\">");
     xml = replace(xml, "</ModelStructure>", "</ModelStructur>");
-    EXPECT_EQ(error_of(xml).rfind("md.xml: line 43: invalid XML: ", 0), 0u) << error_of(xml);
+    EXPECT_EQ(stream_error(xml).rfind("md.xml: line 43: invalid XML: ", 0), 0u) << stream_error(xml);
 }
 
 TEST(ModelDescriptionStream, SchemaViolationBeyondLine65535HasItsLine) {
@@ -58,8 +58,8 @@ TEST(ModelDescriptionStream, SchemaViolationBeyondLine65535HasItsLine) {
     xml.replace(at, 19, "variability=\"bogus\"");
     const long line = 1 + static_cast<long>(std::count(xml.begin(), xml.begin() + static_cast<long>(at), '\n'));
     ASSERT_GT(line, 65535);
-    EXPECT_EQ(error_of(xml).rfind("md.xml: line " + std::to_string(line) + ": not valid against", 0), 0u)
-        << error_of(xml).substr(0, 200);
+    EXPECT_EQ(stream_error(xml).rfind("md.xml: line " + std::to_string(line) + ": not valid against", 0), 0u)
+        << stream_error(xml).substr(0, 200);
 }
 
 TEST(ModelDescriptionStream, DeclarationSplitAcrossReadChunksIsRefused) {
@@ -69,7 +69,7 @@ TEST(ModelDescriptionStream, DeclarationSplitAcrossReadChunksIsRefused) {
         const std::string head = good + "<!-- ";
         std::string xml = head + std::string(chunk - before_boundary - head.size(), 'x') + "<!ENTITY y -->\n";
         ASSERT_EQ(xml.find("<!ENTITY"), chunk - before_boundary);
-        EXPECT_EQ(error_of(xml), "md.xml: line 45: ENTITY declaration not allowed (no DTDs or entities in untrusted XML)")
+        EXPECT_EQ(stream_error(xml), "md.xml: line 45: ENTITY declaration not allowed (no DTDs or entities in untrusted XML)")
             << before_boundary;
     }
 }

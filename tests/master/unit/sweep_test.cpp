@@ -24,7 +24,7 @@ double eval(const std::string& text, const std::vector<double>& values = {}) {
     return e.evaluate(values.data());
 }
 
-std::string error_of(const std::function<void()>& f) {
+std::string plan_error(const std::function<void()>& f) {
     try {
         f();
     } catch (const InputError& e) {
@@ -70,14 +70,14 @@ TEST(SweepExpression, NanComparesFalseAndPropagates) {
 }
 
 TEST(SweepExpression, ErrorsNameTheColumn) {
-    EXPECT_NE(error_of([] { Expression::parse("1 +", "--pass"); }).find("at column 4"), std::string::npos);
-    EXPECT_NE(error_of([] { Expression::parse("(1", "--pass"); }).find("missing ')'"), std::string::npos);
-    EXPECT_NE(error_of([] { Expression::parse("median(x)", "--pass"); }).find("unknown function median"),
+    EXPECT_NE(plan_error([] { Expression::parse("1 +", "--pass"); }).find("at column 4"), std::string::npos);
+    EXPECT_NE(plan_error([] { Expression::parse("(1", "--pass"); }).find("missing ')'"), std::string::npos);
+    EXPECT_NE(plan_error([] { Expression::parse("median(x)", "--pass"); }).find("unknown function median"),
               std::string::npos);
-    EXPECT_NE(error_of([] { Expression::parse("hypot(1)", "--pass"); }).find("takes 2 arguments"), std::string::npos);
-    EXPECT_NE(error_of([] { Expression::parse("1 < 2 < 3", "--pass"); }).find("unexpected '<'"), std::string::npos);
-    EXPECT_NE(error_of([] { Expression::parse("", "--pass"); }).find("empty"), std::string::npos);
-    EXPECT_NE(error_of([] { Expression::parse("a $ b", "--pass"); }).find("--pass: \"a $ b\""), std::string::npos);
+    EXPECT_NE(plan_error([] { Expression::parse("hypot(1)", "--pass"); }).find("takes 2 arguments"), std::string::npos);
+    EXPECT_NE(plan_error([] { Expression::parse("1 < 2 < 3", "--pass"); }).find("unexpected '<'"), std::string::npos);
+    EXPECT_NE(plan_error([] { Expression::parse("", "--pass"); }).find("empty"), std::string::npos);
+    EXPECT_NE(plan_error([] { Expression::parse("a $ b", "--pass"); }).find("--pass: \"a $ b\""), std::string::npos);
 }
 
 TEST(SweepMetrics, ValuesOfAHandWorkedResult) {
@@ -116,15 +116,15 @@ TEST(SweepMetrics, ValuesOfAHandWorkedResult) {
 }
 
 TEST(SweepMetrics, DeclarationErrors) {
-    EXPECT_NE(error_of([] { parse_metric("nothing"); }).find("NAME=FUNCTION"), std::string::npos);
-    EXPECT_NE(error_of([] { parse_metric("a b=final(x)"); }).find("letters, digits"), std::string::npos);
-    EXPECT_NE(error_of([] { parse_metric("a=when(x)"); }).find("takes 2 arguments"), std::string::npos);
-    EXPECT_NE(error_of([] { parse_metric("a=final(x, y)"); }).find("takes 1 argument"), std::string::npos);
-    EXPECT_NE(error_of([] { parse_metric("a=mode(x)"); }).find("unknown function \"mode\""), std::string::npos);
+    EXPECT_NE(plan_error([] { parse_metric("nothing"); }).find("NAME=FUNCTION"), std::string::npos);
+    EXPECT_NE(plan_error([] { parse_metric("a b=final(x)"); }).find("letters, digits"), std::string::npos);
+    EXPECT_NE(plan_error([] { parse_metric("a=when(x)"); }).find("takes 2 arguments"), std::string::npos);
+    EXPECT_NE(plan_error([] { parse_metric("a=final(x, y)"); }).find("takes 1 argument"), std::string::npos);
+    EXPECT_NE(plan_error([] { parse_metric("a=mode(x)"); }).find("unknown function \"mode\""), std::string::npos);
     master_test::Sandbox sb;
     master_test::write_text(sb.files + "/r.csv", "time,y\n0,1\n");
     std::vector<Metric> m{parse_metric("a=final(q)")};
-    EXPECT_NE(error_of([&] { compute_metrics(m, sb.files + "/r.csv"); }).find("no column \"q\""), std::string::npos);
+    EXPECT_NE(plan_error([&] { compute_metrics(m, sb.files + "/r.csv"); }).find("no column \"q\""), std::string::npos);
 }
 
 TEST(SweepVariants, GridOrderAndRanges) {
@@ -203,7 +203,7 @@ TEST(SweepVariants, GeneratorMoments) {
 }
 
 TEST(SweepVariants, Errors) {
-    auto err = [](SweepPlanSpec s) { return error_of([&] { SweepPlan p(s); }); };
+    auto err = [](SweepPlanSpec s) { return plan_error([&] { SweepPlan p(s); }); };
     SweepPlanSpec s;
     EXPECT_NE(err(s).find("nothing to vary"), std::string::npos);
     s.vary = {"a=1,2", "a=3"};

@@ -13,6 +13,7 @@
 #include "model/model.hpp"
 #include "vehicle/data_table.hpp"
 #include "vehicle/rotorcraft_configuration.hpp"
+#include "test_angles.hpp"
 
 using namespace rotorsim;
 using airframe::Fuselage;
@@ -21,7 +22,7 @@ using vehicle::AirframeState;
 using vehicle::Vec3;
 
 namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
+using rotorsim::test::kDeg;
 
 // The fuselage (component "fuselage", kind fuselage) of a built-in vehicle's data file, read as
 // the component reader reads it (src/vehicle/component_kinds.cpp; the component keeps its

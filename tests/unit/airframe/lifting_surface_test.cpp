@@ -9,6 +9,7 @@
 
 #include "airframe/lifting_surface.hpp"
 #include "model/model.hpp"
+#include "test_angles.hpp"
 
 using namespace rotorsim;
 using airframe::LiftingSurface;
@@ -19,7 +20,7 @@ using vehicle::Vec3;
 
 namespace {
 constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180.0;
+using rotorsim::test::kDeg;
 
 LiftingSurfaceParameters bo105_tailplane() {
     LiftingSurfaceParameters p;

@@ -10,6 +10,7 @@
 #include "airframe/tail_rotor.hpp"
 #include "model/model.hpp"
 #include "vehicle/rigid_body.hpp"
+#include "test_angles.hpp"
 
 using namespace rotorsim;
 using airframe::TailRotor;
@@ -19,7 +20,7 @@ using vehicle::AirframeState;
 using vehicle::Vec3;
 
 namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
+using rotorsim::test::kDeg;
 
 TailRotorParameters bo105() {  // s = +1
     TailRotorParameters p;

@@ -21,7 +21,7 @@ using namespace rotorsim::pilot;
 
 namespace {
 
-LinearModelData analytic() { return test::analytic_linear_model(); }
+LinearModelData analytic_model() { return test::analytic_linear_model(); }
 
 }  // namespace
 
@@ -30,7 +30,7 @@ TEST(PilotLoop, exact_pilot_model_gives_the_sampled_crossover_roots) {
     // off: each of the four output channels is the sampled crossover loop y_(k+1) = y_k + h k
     // e_(k-n), e = -y, whose characteristic equation z^n (z - 1) + k h = 0 (n = tau/h) has its
     // dominant pair near the continuous s + k e^(-tau s) = 0 (-4.72 +- 2.04i for k = 2, tau = 0.2).
-    const LinearModelData m = analytic();
+    const LinearModelData m = analytic_model();
     SycosGains g;
     g.pitch_pd = g.heading_pid = g.position_correction = false;
     const SycosController c(m, g, Eigen::Vector3d::Zero());

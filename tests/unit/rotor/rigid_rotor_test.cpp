@@ -11,8 +11,6 @@ using namespace rotorsim::rotor;
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 // Rectangular blades from the shaft, a linear section with no drag and no stall: the conditions
 // of the closed-form ("level-1") integrals.
 RigidRotorParameters linear_rotor() {
@@ -42,7 +40,7 @@ TEST(RigidRotor, thrust_matches_closed_form_blade_element_theory_in_hover_and_ed
     const RigidRotor rotor(linear_rotor());
     const auto& p = rotor.parameters();
     const double tip = p.rotor_speed * p.radius, rho = 1.225;
-    const double sigma = p.blade_count * p.root_chord / (kPi * p.radius);
+    const double sigma = p.blade_count * p.root_chord / (std::numbers::pi * p.radius);
     EXPECT_NEAR(rotor.solidity(), sigma, 1e-12);
     // mu <= 0.1: the closed form ignores the reverse-flow circle, which the element model does not.
     for (double mu : {0.0, 0.05, 0.1}) {

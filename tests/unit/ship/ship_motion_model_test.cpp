@@ -8,11 +8,12 @@
 
 #include "math/rotation.hpp"
 #include "ship/ship_motion_model.hpp"
+#include "test_angles.hpp"
 
 using namespace rotorsim::ship;
 using rotorsim::model::ModelError;
 namespace {
-constexpr double deg = std::numbers::pi / 180.0;
+using rotorsim::test::kDeg;
 
 struct Sample {
     Eigen::Vector3d p, v, a, att, euler_rate, w, wdot;
@@ -36,7 +37,7 @@ Sample sample(ShipMotionModel& m, double t) {
 TEST(ShipMotionModel, calm_sea_gives_a_flat_deck_on_an_exact_straight_line) {
     ShipMotionModel m;
     m.sea_state = 0;
-    m.ship_heading = 30 * deg;
+    m.ship_heading = 30 * kDeg;
     m.initial_north = 2300.0;  // thesis: ship starts 2300 m ahead, 30 m to the right
     m.initial_east = 30.0;
     m.initialize(0.0);
@@ -82,8 +83,8 @@ TEST(ShipMotionModel, calm_sea_gives_a_flat_deck_on_an_exact_straight_line) {
 TEST(ShipMotionModel, velocity_and_acceleration_agree_with_central_differences_of_position) {
     ShipMotionModel m;
     m.sea_state = 6;
-    m.ship_heading = 45 * deg;
-    m.wave_direction_from = 135 * deg;
+    m.ship_heading = 45 * kDeg;
+    m.wave_direction_from = 135 * kDeg;
     m.spot_y = 3.0;
     m.initialize(0.0);
     const double h = 1e-3;
@@ -147,8 +148,8 @@ TEST(ShipMotionModel, same_seed_repeats_exactly_and_another_seed_differs) {
 // component by component (see the header), only rounding of the sums differs.
 TEST(ShipMotionModel, mirrored_wave_direction_flips_roll_and_sway_and_keeps_heave) {
     ShipMotionModel a, b;
-    a.wave_direction_from = 30 * deg;
-    b.wave_direction_from = -30 * deg;
+    a.wave_direction_from = 30 * kDeg;
+    b.wave_direction_from = -30 * kDeg;
     a.initialize(0.0);
     b.initialize(0.0);
     EXPECT_NEAR(a.relative_wave_direction, -b.relative_wave_direction, 1e-15);
@@ -171,16 +172,16 @@ TEST(ShipMotionModel, mirrored_wave_direction_flips_roll_and_sway_and_keeps_heav
 // Head seas from the bow (wave_direction_from = heading) are beta0 = 180 deg; from astern 0.
 TEST(ShipMotionModel, wave_direction_from_the_bow_is_head_seas) {
     ShipMotionModel m;
-    m.ship_heading = 100 * deg;
-    m.wave_direction_from = 100 * deg;
+    m.ship_heading = 100 * kDeg;
+    m.wave_direction_from = 100 * kDeg;
     m.initialize(0.0);
     EXPECT_NEAR(std::abs(m.relative_wave_direction), std::numbers::pi, 1e-12);
-    m.wave_direction_from = 280 * deg;
+    m.wave_direction_from = 280 * kDeg;
     m.initialize(0.0);
     EXPECT_NEAR(m.relative_wave_direction, 0.0, 1e-12);
-    m.wave_direction_from = 10 * deg;  // waves from 90 deg to port: travelling to starboard
+    m.wave_direction_from = 10 * kDeg;  // waves from 90 deg to port: travelling to starboard
     m.initialize(0.0);
-    EXPECT_NEAR(m.relative_wave_direction, 90 * deg, 1e-12);
+    EXPECT_NEAR(m.relative_wave_direction, 90 * kDeg, 1e-12);
 }
 
 namespace {

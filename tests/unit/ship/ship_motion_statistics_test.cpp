@@ -12,10 +12,11 @@
 #include "ship/ship_response.hpp"
 #include "ship/wave_components.hpp"
 #include "ship/wave_spectrum.hpp"
+#include "test_angles.hpp"
 
 using namespace rotorsim::ship;
 namespace {
-constexpr double deg = std::numbers::pi / 180.0;
+using rotorsim::test::kDeg;
 
 ShipMotionModel default_model() {
     ShipMotionModel m;
@@ -152,15 +153,15 @@ TEST(ShipMotionStatistics, expected_rms_reproduces_the_note_sea_state_5_table) {
     for (const auto& row : rows) {
         ShipMotionModel m;
         m.ship_heading = 0.0;
-        m.wave_direction_from = (180.0 - row.beta) * deg;  // beta0 = from + 180 - heading
+        m.wave_direction_from = (180.0 - row.beta) * kDeg;  // beta0 = from + 180 - heading
         m.initialize(0.0);
-        ASSERT_NEAR(std::abs(m.relative_wave_direction), row.beta * deg, 1e-12);
+        ASSERT_NEAR(std::abs(m.relative_wave_direction), row.beta * kDeg, 1e-12);
         std::printf("  beta %3.0f: heave %.3f (%.2f) roll %.3f (%.2f) pitch %.3f (%.2f) deck vel %.3f (%.2f)\n", row.beta,
-                    m.expected_heave_rms, row.heave, m.expected_roll_rms / deg, row.roll_deg,
-                    m.expected_pitch_rms / deg, row.pitch_deg, m.expected_deck_vertical_velocity_rms, row.deck_vel);
+                    m.expected_heave_rms, row.heave, m.expected_roll_rms / kDeg, row.roll_deg,
+                    m.expected_pitch_rms / kDeg, row.pitch_deg, m.expected_deck_vertical_velocity_rms, row.deck_vel);
         EXPECT_NEAR(m.expected_heave_rms / row.heave, 1.0, 0.03);
-        EXPECT_NEAR(m.expected_roll_rms / deg / row.roll_deg, 1.0, 0.03);
-        EXPECT_NEAR(m.expected_pitch_rms / deg / row.pitch_deg, 1.0, 0.03);
+        EXPECT_NEAR(m.expected_roll_rms / kDeg / row.roll_deg, 1.0, 0.03);
+        EXPECT_NEAR(m.expected_pitch_rms / kDeg / row.pitch_deg, 1.0, 0.03);
         EXPECT_NEAR(m.expected_deck_vertical_velocity_rms / row.deck_vel, 1.0, 0.03);
     }
 }

@@ -7,11 +7,12 @@
 
 #include "ship/ship_response.hpp"
 #include "ship/type22_data.hpp"
+#include "test_angles.hpp"
 
 using namespace rotorsim::ship;
 namespace {
-constexpr double deg = std::numbers::pi / 180.0;
-double phase_deg(std::complex<double> z) { return std::arg(z) / deg; }
+using rotorsim::test::kDeg;
+double phase_deg(std::complex<double> z) { return std::arg(z) / kDeg; }
 double angle_diff_deg(double a, double b) { return std::remainder(a - b, 360.0); }
 
 struct RaoRow {
@@ -47,12 +48,12 @@ TEST(ShipResponse, raos_match_the_derived_type22_table_of_the_note) {
     const double tol = 0.005 + 1e-9, tol_phase = 0.5 + 1e-9;
     for (const auto& row : rows) {
         SCOPED_TRACE("omega " + std::to_string(row.omega) + " beta " + std::to_string(row.beta_deg));
-        const auto r = ship.at(row.omega, row.beta_deg * deg);
+        const auto r = ship.at(row.omega, row.beta_deg * kDeg);
         const auto deck = r.h[heave] + (-50.0) * r.h[pitch];
         EXPECT_NEAR(r.encounter_frequency, row.omega_e, tol);
         EXPECT_NEAR(std::abs(r.h[heave]), row.h3, tol);
-        EXPECT_NEAR(std::abs(r.h[pitch]) / deg, row.h5_deg, tol);
-        EXPECT_NEAR(std::abs(r.h[roll]) / deg, row.h4_deg, tol);
+        EXPECT_NEAR(std::abs(r.h[pitch]) / kDeg, row.h5_deg, tol);
+        EXPECT_NEAR(std::abs(r.h[roll]) / kDeg, row.h4_deg, tol);
         EXPECT_NEAR(std::abs(deck), row.hdeck, tol);
         if (row.arg_h3 != none) { EXPECT_NEAR(angle_diff_deg(phase_deg(r.h[heave]), row.arg_h3), 0.0, tol_phase); }
         if (row.arg_h5 != none) { EXPECT_NEAR(angle_diff_deg(phase_deg(r.h[pitch]), row.arg_h5), 0.0, tol_phase); }
@@ -71,7 +72,7 @@ TEST(ShipResponse, long_wave_limits_follow_the_wave_surface) {
     const double w = 0.02, k = w * w / standard_gravity, r = type22_batch2.roll_effective_slope;
     for (double beta_deg : {0.0, 30.0, 60.0, 135.0, 180.0, -120.0}) {
         SCOPED_TRACE(beta_deg);
-        const double b = beta_deg * deg;
+        const double b = beta_deg * kDeg;
         const auto h = ship.at(w, b).h;
         EXPECT_NEAR(std::abs(h[heave] - 1.0), 0.0, 5e-3);
         const std::complex<double> slope_x(0.0, -k * std::cos(b)), slope_roll(0.0, r * k * std::sin(b));
@@ -84,8 +85,8 @@ TEST(ShipResponse, long_wave_limits_follow_the_wave_surface) {
 // U 5: 0.5 + 0.25 * 5 / 9.80665 = 0.627465; beam seas: omega_e = omega; following seas: zero at
 // omega = g / U = 1.961 rad/s (the note's 1.96 at 5 m/s) and negative beyond (waves overtaken).
 TEST(ShipResponse, encounter_frequency_is_signed_and_matches_the_doppler_formula) {
-    EXPECT_NEAR(encounter_frequency(0.5, 180 * deg, 5.0), 0.627465, 1e-6);
-    EXPECT_NEAR(encounter_frequency(0.7, 90 * deg, 5.0), 0.7, 1e-15);
+    EXPECT_NEAR(encounter_frequency(0.5, 180 * kDeg, 5.0), 0.627465, 1e-6);
+    EXPECT_NEAR(encounter_frequency(0.7, 90 * kDeg, 5.0), 0.7, 1e-15);
     EXPECT_NEAR(encounter_frequency(standard_gravity / 5.0, 0.0, 5.0), 0.0, 1e-15);
     EXPECT_LT(encounter_frequency(2.5, 0.0, 5.0), 0.0);
     EXPECT_NEAR(encounter_frequency(2.5, 0.0, 5.0), 2.5 - 6.25 * 5.0 / standard_gravity, 1e-14);
@@ -97,7 +98,7 @@ TEST(ShipResponse, encounter_frequency_is_signed_and_matches_the_doppler_formula
 TEST(ShipResponse, roll_resonates_at_negative_encounter_frequency_in_following_seas) {
     const ShipResponse ship(type22_batch2, 5.0);
     const double wphi = 2 * std::numbers::pi / type22_batch2.roll_period, g = standard_gravity, U = 5.0;
-    const double b = 45 * deg, c = std::cos(b);
+    const double b = 45 * kDeg, c = std::cos(b);
     // Solve omega - omega^2 U c / g = -+wphi for the overtaken (negative) and positive branches.
     const double wneg = (1.0 + std::sqrt(1.0 + 4.0 * U * c * wphi / g)) / (2.0 * U * c / g);
     const double wpos = (1.0 - std::sqrt(1.0 - 4.0 * U * c * wphi / g)) / (2.0 * U * c / g);
@@ -118,12 +119,12 @@ TEST(ShipResponse, pitch_is_in_quadrature_with_heave_and_leads_it_in_long_head_w
     const ShipResponse ship(type22_batch2, 5.0);
     for (double w : {0.3, 0.5, 0.7, 0.9}) {
         for (double bd : {120.0, 150.0, 180.0, 30.0}) {
-            const auto h = ship.at(w, bd * deg).h;
+            const auto h = ship.at(w, bd * kDeg).h;
             const double d = std::abs(angle_diff_deg(phase_deg(h[pitch]), phase_deg(h[heave])));
             EXPECT_NEAR(d, 90.0, 1e-9);
         }
     }
-    const auto h = ship.at(0.2, 180 * deg).h;
+    const auto h = ship.at(0.2, 180 * kDeg).h;
     EXPECT_NEAR(angle_diff_deg(phase_deg(h[pitch]), phase_deg(h[heave])), 90.0, 1e-9);
 }
 
@@ -131,7 +132,7 @@ TEST(ShipResponse, pitch_is_in_quadrature_with_heave_and_leads_it_in_long_head_w
 TEST(ShipResponse, mirrored_wave_direction_flips_the_lateral_motions_only) {
     const ShipResponse ship(type22_batch2, 7.0);
     for (double bd : {20.0, 70.0, 100.0, 160.0}) {
-        const auto a = ship.at(0.6, bd * deg).h, b = ship.at(0.6, -bd * deg).h;
+        const auto a = ship.at(0.6, bd * kDeg).h, b = ship.at(0.6, -bd * kDeg).h;
         for (int n : {surge, heave, pitch}) EXPECT_EQ(a[n], b[n]);
         for (int n : {sway, roll, yaw}) EXPECT_EQ(a[n], -b[n]);
         EXPECT_NE(std::abs(a[roll]), 0.0);
@@ -145,7 +146,7 @@ TEST(ShipResponse, mirrored_wave_direction_flips_the_lateral_motions_only) {
 TEST(ShipResponse, beam_sea_sway_and_roll_signs_follow_the_particle_motion_and_slope) {
     const ShipResponse ship(type22_batch2, 0.0);
     const double w = 0.05, k = w * w / standard_gravity;
-    const auto h = ship.at(w, 90 * deg).h;
+    const auto h = ship.at(w, 90 * kDeg).h;
     EXPECT_NEAR(h[sway].real(), 0.0, 1e-12);
     EXPECT_NEAR(h[sway].imag(), -1.0, 1e-3);
     EXPECT_GT(h[roll].imag(), 0.0);
