@@ -1,5 +1,6 @@
 #include "vehicle_runs.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -198,12 +199,16 @@ std::vector<std::vector<double>> flight_states(analysis::TrimmedRotorcraftModel&
 double seconds_per_evaluation(const vehicle::RotorcraftModel& m, const std::vector<std::vector<double>>& states,
                               double min_seconds) {
     std::vector<double> xdot(m.state_size());
+    // At least 1000 evaluations between clock reads: a read costs about 0.08 us on the CI machine's
+    // virtual clock, which with a single state (the hover-like one) was an eighth of the figure.
+    const std::size_t passes = std::max<std::size_t>(1, 1000 / std::max<std::size_t>(1, states.size()));
     long evaluations = 0;
     const auto t0 = Clock::now();
     double wall = 0.0;
     do {
-        for (const auto& x : states) m.derivatives(0.0, x, xdot);
-        evaluations += static_cast<long>(states.size());
+        for (std::size_t pass = 0; pass < passes; ++pass)
+            for (const auto& x : states) m.derivatives(0.0, x, xdot);
+        evaluations += static_cast<long>(passes * states.size());
         wall = std::chrono::duration<double>(Clock::now() - t0).count();
     } while (wall < min_seconds);
     return wall / static_cast<double>(evaluations);

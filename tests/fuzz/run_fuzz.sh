@@ -62,11 +62,8 @@ run() {
     echo "$status $((SECONDS - t0))" >"$log.status"
   ) &
 }
-for t in "${targets[@]}"; do
-  # Replay: each committed input once, as its own run (crash-free, leak-free, no UBSan report).
-  run "fuzz_${t} replay ($(ls "$src/corpus/$t" | wc -l) inputs)" "$scratch/replay_$t.log" \
-    "$bin/fuzz_$t" -timeout=10 "$src"/corpus/"$t"/*
-done
+# The fuzz runs first: an odd number of them on two cores leaves one core free in the last
+# round, which the short replays then take (issue 17: CI time).
 for t in "${targets[@]}"; do
   mkdir -p "$scratch/corpus_$t"
   cp "$src"/corpus/"$t"/* "$scratch/corpus_$t/"
@@ -74,6 +71,11 @@ for t in "${targets[@]}"; do
   run "fuzz_${t} ${seconds} s" "$scratch/fuzz_$t.log" \
     "$bin/fuzz_$t" $(dict_of "$t") -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
     -artifact_prefix="$findings/$t-" "$scratch/corpus_$t"
+done
+for t in "${targets[@]}"; do
+  # Replay: each committed input once, as its own run (crash-free, leak-free, no UBSan report).
+  run "fuzz_${t} replay ($(ls "$src/corpus/$t" | wc -l) inputs)" "$scratch/replay_$t.log" \
+    "$bin/fuzz_$t" -timeout=10 "$src"/corpus/"$t"/*
 done
 wait
 failed=()
