@@ -23,6 +23,13 @@ endif()
 option(ROTORSIM_TEST_UNITY_BUILD "Compile each test program's files in batches (CMake unity build)" ON)
 set(CMAKE_UNITY_BUILD ${ROTORSIM_TEST_UNITY_BUILD})
 set(CMAKE_UNITY_BUILD_BATCH_SIZE 16)  # every program here in one batch (the largest has 12 files)
+# gcc takes the files a unity source includes for headers, and warns that a test class derived from
+# a fixture in the file's anonymous namespace would break the one-definition rule there
+# (-Wsubobject-linkage). The anonymous namespace is then the unity source's, one translation unit as
+# a file alone is, so the rule is not at risk.
+if(ROTORSIM_TEST_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-subobject-linkage)
+endif()
 # Headers shared by the test files of several folders (test_angles.hpp).
 include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 # The FMU loader of the C-ABI tests (fmu/fmu_loader.cpp), compiled once for fmu/, scenarios/ and

@@ -9,7 +9,7 @@
 namespace rotorsim::cli {
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 std::string json_number(double v) {
     if (!std::isfinite(v)) return "null";
@@ -39,25 +39,25 @@ struct Column {
 std::vector<Column> trim_columns(const vehicle::RotorcraftModel& m) {
     std::vector<Column> c{
         {"V_mps", [](const analysis::TrimResult& t) { return t.condition.speed; }},
-        {"gamma_deg", [](const analysis::TrimResult& t) { return t.condition.gamma * kDeg; }},
-        {"chi_deg", [](const analysis::TrimResult& t) { return t.condition.chi * kDeg; }},
+        {"gamma_deg", [](const analysis::TrimResult& t) { return t.condition.gamma * kDegPerRad; }},
+        {"chi_deg", [](const analysis::TrimResult& t) { return t.condition.chi * kDegPerRad; }},
         {"alt_m", [](const analysis::TrimResult& t) { return t.condition.altitude; }},
-        {"psi1_deg", [](const analysis::TrimResult& t) { return t.condition.psi1 * kDeg; }},
+        {"psi1_deg", [](const analysis::TrimResult& t) { return t.condition.psi1 * kDegPerRad; }},
     };
     for (std::size_t i = 0; i < m.controls().size(); ++i) {
         const bool deg = m.controls()[i].unit == "rad";
         c.push_back({m.controls()[i].symbol + (deg ? "_deg" : ""), [i, deg](const analysis::TrimResult& t) {
-                         return i < t.controls.size() ? t.controls[i] * (deg ? kDeg : 1.0) : NAN;
+                         return i < t.controls.size() ? t.controls[i] * (deg ? kDegPerRad : 1.0) : NAN;
                      }});
     }
-    c.push_back({"pitch_deg", [](const analysis::TrimResult& t) { return t.pitch * kDeg; }});
-    c.push_back({"roll_deg", [](const analysis::TrimResult& t) { return t.roll * kDeg; }});
+    c.push_back({"pitch_deg", [](const analysis::TrimResult& t) { return t.pitch * kDegPerRad; }});
+    c.push_back({"roll_deg", [](const analysis::TrimResult& t) { return t.roll * kDegPerRad; }});
     for (std::size_t i = 0; i < m.outputs().size(); ++i) {
         const auto& o = m.outputs()[i];
         if (o.spec.boolean) continue;
         const bool deg = o.spec.display_unit == "deg";
         c.push_back({o.name + (deg ? "_deg" : ""), [i, deg](const analysis::TrimResult& t) {
-                         return i < t.outputs.size() ? t.outputs[i] * (deg ? kDeg : 1.0) : NAN;
+                         return i < t.outputs.size() ? t.outputs[i] * (deg ? kDegPerRad : 1.0) : NAN;
                      }});
     }
     c.push_back({"max_residual", [](const analysis::TrimResult& t) { return t.max_weighted_residual; }});
@@ -145,11 +145,11 @@ void print_trims(std::ostream& os, const std::vector<PointAnalysis>& r, const Ou
     os << fmt::format(" {:>7} {:>7} {:>8} {:>9} {:>8}  {:<18} {}\n", "pitch", "roll", "P kW", "residual", "worst", "branches", "note");
     for (const auto& p : r) {
         const auto& t = p.trim;
-        os << fmt::format("{:7.2f} {:6.2f} {:6.1f} {:>4} {:3d}", t.condition.speed, t.condition.gamma * kDeg,
-                          t.condition.chi * kDeg, t.converged ? "yes" : "NO", t.iterations);
+        os << fmt::format("{:7.2f} {:6.2f} {:6.1f} {:>4} {:3d}", t.condition.speed, t.condition.gamma * kDegPerRad,
+                          t.condition.chi * kDegPerRad, t.converged ? "yes" : "NO", t.iterations);
         for (std::size_t i = 0; i < m.controls().size(); ++i)
-            os << fmt::format(" {:8.3f}", i < t.controls.size() ? t.controls[i] * kDeg : NAN);
-        os << fmt::format(" {:7.3f} {:7.3f} {:8.1f} {:9.1e} {:>8}  {:<18} {}\n", t.pitch * kDeg, t.roll * kDeg,
+            os << fmt::format(" {:8.3f}", i < t.controls.size() ? t.controls[i] * kDegPerRad : NAN);
+        os << fmt::format(" {:7.3f} {:7.3f} {:8.1f} {:9.1e} {:>8}  {:<18} {}\n", t.pitch * kDegPerRad, t.roll * kDegPerRad,
                           total_power(t) / 1e3, t.max_weighted_residual, t.worst_residual, branch(t, m),
                           t.converged ? t.note : t.message);
     }
@@ -175,8 +175,8 @@ void print_linearisations(std::ostream& os, const std::vector<PointAnalysis>& r,
                 os << "\n";
                 header = true;
             }
-            os << fmt::format("{:.6g},{:.6g},{:.6g}", p.trim.condition.speed, p.trim.condition.gamma * kDeg,
-                              p.trim.condition.chi * kDeg);
+            os << fmt::format("{:.6g},{:.6g},{:.6g}", p.trim.condition.speed, p.trim.condition.gamma * kDegPerRad,
+                              p.trim.condition.chi * kDegPerRad);
             for (const auto& n : names) os << "," << fmt::format("{:.8g}", p.lin.derivatives(n));
             for (Eigen::Index i = 0; i < lm.A.rows(); ++i)
                 for (Eigen::Index j = 0; j < lm.A.cols(); ++j) os << "," << fmt::format("{:.8g}", lm.A(i, j));
@@ -193,8 +193,8 @@ void print_linearisations(std::ostream& os, const std::vector<PointAnalysis>& r,
             if (!p.has_lin) continue;
             const auto& lm = selected_model(p, s);
             os << (first ? "" : ",\n") << "  {\"V_mps\": " << json_number(p.trim.condition.speed)
-               << ", \"gamma_deg\": " << json_number(p.trim.condition.gamma * kDeg)
-               << ", \"chi_deg\": " << json_number(p.trim.condition.chi * kDeg) << ", \"rotor\": "
+               << ", \"gamma_deg\": " << json_number(p.trim.condition.gamma * kDegPerRad)
+               << ", \"chi_deg\": " << json_number(p.trim.condition.chi * kDegPerRad) << ", \"rotor\": "
                << (s.unsteady ? "\"unsteady\"" : "\"steady\"") << ", \"states\": [";
             for (std::size_t k = 0; k < lm.state_names.size(); ++k) os << (k ? ", " : "") << json_string(lm.state_names[k]);
             os << "], \"inputs\": [";
@@ -226,8 +226,8 @@ void print_linearisations(std::ostream& os, const std::vector<PointAnalysis>& r,
         if (!p.has_lin) continue;
         const auto& lm = selected_model(p, s);
         os << fmt::format("== {} at V = {:.2f} m/s, gamma = {:.2f} deg, chi = {:.1f} deg, psi1 = {:.1f} deg ({} rotor)\n",
-                          s.vehicle, p.trim.condition.speed, p.trim.condition.gamma * kDeg, p.trim.condition.chi * kDeg,
-                          p.trim.condition.psi1 * kDeg, s.unsteady ? "unsteady" : "steady");
+                          s.vehicle, p.trim.condition.speed, p.trim.condition.gamma * kDegPerRad, p.trim.condition.chi * kDegPerRad,
+                          p.trim.condition.psi1 * kDegPerRad, s.unsteady ? "unsteady" : "steady");
         os << "A =\n" << fmt::format("{:>12}", "");
         for (const auto& n : lm.state_names) os << fmt::format("{:>11}", n);
         os << "\n";
@@ -282,8 +282,8 @@ void print_modes(std::ostream& os, const std::vector<PointAnalysis>& r, const Ou
         for (const auto& row : rows) {
             const auto& m = row.m;
             os << fmt::format("{:.6g},{:.6g},{:.6g},{},{},{:.8g},{:.8g},{:.8g},{:.8g},{:.6g},{:.6g},{:.6g},{:.4f}\n",
-                              row.p->trim.condition.speed, row.p->trim.condition.gamma * kDeg,
-                              row.p->trim.condition.chi * kDeg, row.set, m.name, m.eigenvalue.real(), m.eigenvalue.imag(),
+                              row.p->trim.condition.speed, row.p->trim.condition.gamma * kDegPerRad,
+                              row.p->trim.condition.chi * kDegPerRad, row.set, m.name, m.eigenvalue.real(), m.eigenvalue.imag(),
                               m.natural_frequency, m.damping_ratio, m.period, m.time_to_half, m.time_to_double,
                               m.longitudinal_share);
         }
@@ -311,8 +311,8 @@ void print_modes(std::ostream& os, const std::vector<PointAnalysis>& r, const Ou
     for (const auto& row : rows) {
         if (row.p != last || row.set != last_set) {
             os << fmt::format("== {} at V = {:.2f} m/s, gamma = {:.2f} deg, chi = {:.1f} deg ({}, {} rotor)\n", s.vehicle,
-                              row.p->trim.condition.speed, row.p->trim.condition.gamma * kDeg,
-                              row.p->trim.condition.chi * kDeg, row.set, s.unsteady ? "unsteady" : "steady");
+                              row.p->trim.condition.speed, row.p->trim.condition.gamma * kDegPerRad,
+                              row.p->trim.condition.chi * kDegPerRad, row.set, s.unsteady ? "unsteady" : "steady");
             os << fmt::format("  {:<20} {:>10} {:>10} {:>9} {:>8} {:>9} {:>9} {:>9} {:>6}\n", "mode", "real", "imag",
                               "w_n", "zeta", "period", "t_half", "t_double", "lon");
             last = row.p;

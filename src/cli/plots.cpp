@@ -13,7 +13,7 @@
 namespace rotorsim::cli {
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 constexpr double kKt = 1852.0 / 3600.0;
 
 struct Axis {
@@ -28,10 +28,10 @@ Axis sweep_axis(const std::vector<PointAnalysis>& r) {
             if (f(p.trim.condition) != f(r.front().trim.condition)) return true;
         return false;
     };
-    auto gamma = [](const analysis::FlightCondition& c) { return c.gamma * kDeg; };
-    auto chi = [](const analysis::FlightCondition& c) { return c.chi * kDeg; };
+    auto gamma = [](const analysis::FlightCondition& c) { return c.gamma * kDegPerRad; };
+    auto chi = [](const analysis::FlightCondition& c) { return c.chi * kDegPerRad; };
     auto alt = [](const analysis::FlightCondition& c) { return c.altitude; };
-    auto psi1 = [](const analysis::FlightCondition& c) { return c.psi1 * kDeg; };
+    auto psi1 = [](const analysis::FlightCondition& c) { return c.psi1 * kDegPerRad; };
     if (varies(gamma)) return {"flight-path angle gamma [deg]", gamma, false};
     if (varies(chi)) return {"track angle chi [deg]", chi, false};
     if (varies(alt)) return {"altitude [m]", alt, false};
@@ -66,7 +66,7 @@ std::string write_plots(const std::string& dir_name, const std::string& command,
         // Columns: the first four pilot controls and the first rotor's flapping (the thesis's
         // trim plots); total rotor power.
         d << "# x control1..4 pitch roll beta0 beta1s beta1c power_kW (angles deg)\n";
-        auto control = [](const analysis::TrimResult& t, std::size_t i) { return i < t.controls.size() ? t.controls[i] * kDeg : NAN; };
+        auto control = [](const analysis::TrimResult& t, std::size_t i) { return i < t.controls.size() ? t.controls[i] * kDegPerRad : NAN; };
         auto first_output = [](const analysis::TrimResult& t, const std::string& suffix) {
             for (std::size_t i = 0; i < t.output_names.size(); ++i)
                 if (t.output_names[i].ends_with(suffix)) return t.outputs[i];
@@ -80,8 +80,8 @@ std::string write_plots(const std::string& dir_name, const std::string& command,
                 if (t.output_names[i].ends_with(".power")) power += t.outputs[i];
             d << fmt::format("{:.6g} {:.6g} {:.6g} {:.6g} {:.6g} {:.6g} {:.6g} {:.6g} {:.6g} {:.6g} {:.6g}\n",
                              ax.get(t.condition), control(t, 0), control(t, 1), control(t, 2), control(t, 3),
-                             t.pitch * kDeg, t.roll * kDeg, first_output(t, ".beta0") * kDeg,
-                             first_output(t, ".beta1s") * kDeg, first_output(t, ".beta1c") * kDeg, power / 1e3);
+                             t.pitch * kDegPerRad, t.roll * kDegPerRad, first_output(t, ".beta0") * kDegPerRad,
+                             first_output(t, ".beta1s") * kDegPerRad, first_output(t, ".beta1c") * kDegPerRad, power / 1e3);
         }
         if (overlay) {
             namespace pub = analysis::published;

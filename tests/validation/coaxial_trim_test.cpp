@@ -52,7 +52,9 @@ TEST(CoaxialHelicopter, trims_from_hover_to_40_mps_with_zero_net_yaw_moment) {
         const double qu = t.output("upper_rotor.torque"), ql = t.output("lower_rotor.torque");
         EXPECT_GT(qu, 0.0);
         EXPECT_GT(ql, 0.0);
-        if (t.condition.speed == 0.0) EXPECT_NEAR(qu, ql, 1e-3 * qu) << "hover: nothing else makes a yaw moment";
+        if (t.condition.speed == 0.0) {
+            EXPECT_NEAR(qu, ql, 1e-3 * qu) << "hover: nothing else makes a yaw moment";
+        }
     }
 }
 
