@@ -38,6 +38,7 @@ add_library(rotorsim_master_core STATIC
   test_signal.cpp
   events_file.cpp
   input_table.cpp
+  realtime_pacer.cpp
   test_inputs.cpp
   sweep/expression.cpp
   sweep/metrics.cpp

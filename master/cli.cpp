@@ -52,6 +52,7 @@ struct RunArgs {
     bool extrapolate = false, variable_step = false;
     double tolerance = 1e-6;
     std::optional<double> min_step, max_step;
+    std::optional<std::string> realtime;  // --realtime [factor]: "" for the bare flag (factor 1)
 };
 
 // "--rate Comp=K": component Comp steps every K base steps (K a whole number >= 1).
@@ -177,6 +178,23 @@ int do_run(const RunArgs& a) {
         throw UsageError("--min-step is larger than --max-step");
     opt.isolate = a.isolate;
     opt.step_timeout = a.step_timeout;
+    if (a.realtime) {
+        if (a.variable_step) throw UsageError("--realtime paces fixed communication steps: not with --variable-step");
+        const std::string& f = *a.realtime;
+        double factor = 1.0;
+        if (!f.empty()) {
+            std::size_t used = 0;
+            try {
+                factor = std::stod(f, &used);
+            } catch (const std::exception&) {
+                used = 0;
+            }
+            if (used == 0 || used != f.size() || !(factor > 0.0) || !std::isfinite(factor))
+                throw UsageError("--realtime " + f + ": the factor (simulated seconds per wall second) must be a "
+                                 "positive number");
+        }
+        opt.realtime = factor;
+    }
     opt.interrupted = &guard.interrupted();
     opt.call_watch = guard.call_watch();
     // Refuse a bad grid before creating the output (a variable step needs none, unless it falls back).
@@ -308,6 +326,10 @@ int run_cli(int argc, char** argv) {
     run->add_flag("--no-progress", ra.no_progress, "no progress line on stderr");
     run->add_option("--extract-limit", ra.extract_limit,
                     "most bytes all FMU/SSP archives of the run may unpack to, together (default 4GiB)");
+    run->add_option("--realtime", ra.realtime,
+                    "pace the run to the wall clock: each communication step ends no earlier than its deadline, "
+                    "factor simulated seconds per wall second (default 1); reports overruns and jitter")
+        ->expected(0, 1);
     run->add_flag("--isolate", ra.isolate, "run each FMU instance in a worker process of its own (crash containment)");
     run->add_option("--step-timeout", ra.step_timeout,
                     "seconds one FMI call may take: with --isolate the worker is killed and the run fails; "

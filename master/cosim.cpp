@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "master/fmu_instance.hpp"
+#include "master/realtime_pacer.hpp"
 #include "master/stepping/exchange.hpp"
 #include "master/stepping/loop_group.hpp"
 #include "master/stepping/multirate.hpp"
@@ -470,6 +471,11 @@ RunResult run_scenario(Scenario& s, const RunOptions& opt, ResultWriter* out) {
         }
     };
     if (!variable) {
+        std::optional<RealtimePacer> pacer;
+        if (opt.realtime) {
+            pacer.emplace(*opt.realtime, opt.start);
+            pacer->start();
+        }
         for (std::size_t i = 0; i < nsteps; ++i) {
             check_interrupt();
             // Both ends from the grid: h_i = t_{i+1} - t_i keeps every point exactly t0 + i*h.
@@ -478,7 +484,21 @@ RunResult run_scenario(Scenario& s, const RunOptions& opt, ResultWriter* out) {
             advance(i, t, t_next);
             if (!finish_step(t_next, i + 1)) break;
             show_progress(t_next);
+            // After the step's work and its row: what is left of its wall-clock budget is waited out.
+            if (pacer) {
+                const double late = pacer->pace(t_next);
+                if (late > 0.0 && pacer->report().overruns == 1)
+                    std::fprintf(stderr,
+                                 "rotorsim-master: warning: %s: --realtime x%g: the step to t=%g ended %.3f ms after "
+                                 "its deadline (a %g s step has %g ms of wall clock); later overruns are counted "
+                                 "and reported at the end\n",
+                                 s.file.c_str(), *opt.realtime, t_next, 1e3 * late, opt.step,
+                                 1e3 * opt.step / *opt.realtime);
+            }
         }
+        if (pacer)
+            std::fprintf(stderr, "rotorsim-master: note: %s: %s\n", s.file.c_str(),
+                         pacer->report().summary(*opt.realtime).c_str());
     } else {
         // Variable communication step (variable_step.hpp): the driver decides; here is how the
         // system is saved, restored, stepped and read. Rows are written at the accepted points.

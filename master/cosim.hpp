@@ -40,6 +40,9 @@ struct RunOptions {
     const std::atomic<bool>* interrupted = nullptr;  // set from a signal handler: stop cleanly
     CallWatch* call_watch = nullptr;  // told of every FMU call: names the call a signal or timeout ends
     const TestInputs* test_inputs = nullptr;  // --events/--input: values set at each communication point
+    // --realtime [factor]: each communication step ends no earlier than its wall-clock deadline
+    // (realtime_pacer.hpp), factor simulated seconds per wall second; fixed steps only.
+    std::optional<double> realtime;
 };
 
 struct RunResult {

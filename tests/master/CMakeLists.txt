@@ -85,7 +85,8 @@ add_executable(master_unit_tests
   unit/events_file_test.cpp
   unit/input_table_test.cpp
   unit/results_test.cpp
-  unit/stepping_numerics_test.cpp)
+  unit/stepping_numerics_test.cpp
+  unit/realtime_pacer_test.cpp)
 # matio: the result tests read the MAT-files back.
 target_link_libraries(master_unit_tests PRIVATE master_test_support master_mat_read rotorsim_master_core
   PkgConfig::LIBZIP PkgConfig::MATIO fmt::fmt GTest::gtest_main)
@@ -110,7 +111,8 @@ add_executable(master_cli_tests
   cli/sweep_test.cpp
   cli/test_inputs_test.cpp
   cli/results_test.cpp
-  cli/stepping_test.cpp)
+  cli/stepping_test.cpp
+  cli/realtime_test.cpp)
 target_link_libraries(master_cli_tests PRIVATE master_test_support master_mat_read rotorsim_master_core
   PkgConfig::LIBZIP PkgConfig::MATIO fmt::fmt GTest::gtest_main)
 # The large-model test skips its memory bound under the sanitizers (their RSS says nothing).
