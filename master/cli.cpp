@@ -16,6 +16,7 @@
 #include "master/cosim.hpp"
 #include "master/csv_compare.hpp"
 #include "master/fmu_instance.hpp"
+#include "master/lexical.hpp"
 #include "master/output_interval.hpp"
 #include "master/record_patterns.hpp"
 #include "master/result_file.hpp"
@@ -181,19 +182,11 @@ int do_run(const RunArgs& a) {
     if (a.realtime) {
         if (a.variable_step) throw UsageError("--realtime paces fixed communication steps: not with --variable-step");
         const std::string& f = *a.realtime;
-        double factor = 1.0;
-        if (!f.empty()) {
-            std::size_t used = 0;
-            try {
-                factor = std::stod(f, &used);
-            } catch (const std::exception&) {
-                used = 0;
-            }
-            if (used == 0 || used != f.size() || !(factor > 0.0) || !std::isfinite(factor))
-                throw UsageError("--realtime " + f + ": the factor (simulated seconds per wall second) must be a "
-                                 "positive number");
-        }
-        opt.realtime = factor;
+        const std::optional<double> factor = f.empty() ? 1.0 : parse_xs_double(f);
+        if (!factor || !(*factor > 0.0) || !std::isfinite(*factor))
+            throw UsageError("--realtime " + f + ": the factor (simulated seconds per wall second) must be a "
+                             "positive number");
+        opt.realtime = *factor;
     }
     opt.interrupted = &guard.interrupted();
     opt.call_watch = guard.call_watch();

@@ -487,7 +487,7 @@ RunResult run_scenario(Scenario& s, const RunOptions& opt, ResultWriter* out) {
             // After the step's work and its row: what is left of its wall-clock budget is waited out.
             if (pacer) {
                 const double late = pacer->pace(t_next);
-                if (late > 0.0 && pacer->report().overruns == 1)
+                if (late > 0.0 && pacer->overruns() == 1)
                     std::fprintf(stderr,
                                  "rotorsim-master: warning: %s: --realtime x%g: the step to t=%g ended %.3f ms after "
                                  "its deadline (a %g s step has %g ms of wall clock); later overruns are counted "

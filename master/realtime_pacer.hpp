@@ -40,8 +40,8 @@ public:
     // Returns how far past the deadline the work ended (s, > 0: an overrun), else 0.
     double pace(double t_next);
 
-    RealtimeReport report() const;
-    double factor() const { return factor_; }
+    std::size_t overruns() const { return overruns_; }
+    RealtimeReport report() const;  // sorts the jitter samples: at the end, not per step
 
 private:
     double factor_, t0_;

@@ -40,6 +40,13 @@ stage release-ctest ctest --test-dir build --output-on-failure -j"$jobs" --timeo
 # runs under the sanitizers through the unit and validation tests, and the fuzz stage fuzzes the
 # vehicle data reader. The Release stage runs the CLI's tests.
 lld=-fuse-ld=lld
+# A build-asan/ that an earlier gcc sanitizer stage left: for a new compiler CMake deletes the cache
+# and reconfigures without the options given below (a plain build would pass for the sanitizer
+# stage), so such a directory is started afresh.
+if [ -f build-asan/CMakeCache.txt ] && ! grep -q '^CMAKE_CXX_COMPILER:[A-Z]*=.*clang++-14$' build-asan/CMakeCache.txt; then
+  echo "tests/run.sh: build-asan/ was configured with another compiler; starting it afresh" >&2
+  rm -rf build-asan
+fi
 stage sanitize-configure cmake -S . -B build-asan $(generator_for build-asan) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 \
   -DCMAKE_EXE_LINKER_FLAGS=$lld -DCMAKE_SHARED_LINKER_FLAGS=$lld -DCMAKE_MODULE_LINKER_FLAGS=$lld \

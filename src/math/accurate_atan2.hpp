@@ -6,8 +6,9 @@
 // std::atan2 is a few 1e-16 rad (unit-tested to <= 1e-15 rad over all quadrants, tiny and huge
 // ratios, signed zeros; the acceptance bound for replacing std::atan2 in the rotor was 1e-7 rad),
 // so the rotor's results change only in the last digits. It is about 3x cheaper than glibc's
-// atan2 (no correctly-rounded slow path, no errno, inlinable). Zeros, infinities and NaN fall
-// back to std::atan2, so every IEEE special case behaves exactly like std::atan2.
+// atan2 (no correctly-rounded slow path, no errno, inlinable). Infinities and NaN fall back to
+// std::atan2, and both arguments zero give std::atan2's signed 0 or pi, so every IEEE special case
+// behaves exactly like std::atan2 (tested).
 #include <cmath>
 #include <numbers>
 #include <limits>

@@ -23,6 +23,7 @@
 // (tests/regression). As with glibc's own FMA variants of sin, pow, atan2, the last bits depend
 // on whether the CPU has FMA; on one CPU the results are deterministic.
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include "rotor/blade_section_aerodynamics.hpp"
@@ -57,6 +58,8 @@ public:
     SegmentTable() = default;
     SegmentTable(std::vector<double> r, std::vector<double> rb, std::vector<double> twist, std::vector<double> c_dr);
     SegmentColumns columns() const;
+    // The stations r_j of the real segments (the padding left out), m.
+    std::span<const double> stations() const { return {r_.data(), count_}; }
 
 private:
     std::vector<double> r_, rb_, twist_, c_dr_;

@@ -52,15 +52,15 @@ MainRotor::MainRotor(const MainRotorParameters& p) : p_(p) {
                       : r0 + j * (R - r0) / n;
     }
     edge[n] = R;
-    std::vector<double> rb, tw, c_dr;
+    std::vector<double> stations, rb, tw, c_dr;
     for (int j = 1; j <= n; ++j) {
         const double r = 0.5 * (edge[j - 1] + edge[j]);
-        r_.push_back(r);
+        stations.push_back(r);
         rb.push_back(r - p.hinge_offset);
         tw.push_back(p.twist * r / R);
         c_dr.push_back(p.chord * (edge[j] - edge[j - 1]));
     }
-    segments_ = SegmentTable(r_, std::move(rb), std::move(tw), std::move(c_dr));
+    segments_ = SegmentTable(std::move(stations), std::move(rb), std::move(tw), std::move(c_dr));
     for (int k = 0; k < p.blade_count; ++k) {
         const double a = 2.0 * pi * k / p.blade_count;
         blade_s_[k] = std::sin(a);

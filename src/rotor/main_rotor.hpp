@@ -110,13 +110,12 @@ public:
     double disc_area() const;                     // pi R^2
     double lock_number(double density) const;     // rho a0 c R^4 / I_beta
     double flap_frequency_ratio_squared() const;  // lambda_beta^2 = 1 + eps_beta + K_beta/(I_beta Omega^2)
-    const std::vector<double>& segment_stations() const { return r_; }  // control points r_j, m
+    std::span<const double> segment_stations() const { return segments_.stations(); }  // control points r_j, m
     const Eigen::Matrix3d& hub_from_body() const { return mount_.t_hb; }  // T_HB: a_H = T_HB a_B
 
 private:
     MainRotorParameters p_;
     HubMount mount_;                  // from the parameters
-    std::vector<double> r_;           // segment stations (control points)
     SegmentTable segments_;           // the element loop's columns: r, r - e, twist pitch, c dr
     std::array<double, kMaxBlades> blade_s_{}, blade_c_{};  // sin, cos of 2 pi (k-1)/N_b
     double tan_d3_ = 0.0, eps_beta_ = 0.0;

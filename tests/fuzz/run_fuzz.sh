@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# CI stage of tests/run.sh (README.md, "Fuzzing"): builds only the libFuzzer targets (clang-14,
-# ASan + UBSan, build-fuzz/), replays every committed corpus input once, then fuzzes each target
-# for a short bounded time from a scratch copy of its corpus. Any crash, leak, UBSan report,
-# uncaught exception or timeout fails the stage (the reproducer is kept under build-fuzz/findings/).
+# CI stage of tests/run.sh (README.md, "Fuzzing"): builds the libFuzzer targets (clang-14, ASan +
+# UBSan; in the sanitizer build given by ROTORSIM_FUZZ_BUILD_DIR, else a standalone build-fuzz/),
+# fuzzes each target for a short bounded time from a scratch copy of its corpus and replays every
+# committed corpus input once. Any crash, leak, UBSan report, uncaught exception or timeout fails
+# the stage (the reproducer is kept under <build>/findings/).
 # ROTORSIM_FUZZ_SECONDS (default 12) sets the fuzzing time per target; the runs go $(nproc) at a
 # time (each is one process on one core; every target still gets its full seconds). Dependencies
 # come from packaging/install-deps.sh (run by tests/run.sh first).
